@@ -1,0 +1,2 @@
+add_executable(bench_exchange bench_exchange.cpp)
+target_link_libraries(bench_exchange PRIVATE mpsfem_adapter benchmark::benchmark)

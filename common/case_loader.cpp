@@ -1,0 +1,237 @@
+#include "common/case_loader.hpp"
+
+#include <google/protobuf/io/tokenizer.h>
+#include <google/protobuf/text_format.h>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "common/error.hpp"
+
+namespace mpsfem {
+
+namespace pb = google::protobuf;
+
+namespace {
+
+// Keeps the first parse error with its position.
+class FirstError : public pb::io::ErrorCollector {
+ public:
+  void AddError(int line, pb::io::ColumnNumber column, const std::string& message) override {
+    if (message_.empty())
+      message_ = std::to_string(line + 1) + ":" + std::to_string(column + 1) + ": " + message;
+  }
+  const std::string& message() const { return message_; }
+
+ private:
+  std::string message_;
+};
+
+// A message of the case together with where it stands in the file, for error lines.
+struct Section {
+  const pb::Message* msg;
+  const pb::TextFormat::ParseInfoTree* tree;  // null when the section was absent
+  std::string path;
+  int line;  // 1-based line of the section's opening, 0 when unknown
+};
+
+class Checker {
+ public:
+  explicit Checker(std::string file) : file_(std::move(file)) {}
+
+  Section child(const Section& parent, const char* name, bool required) const {
+    const pb::FieldDescriptor* fd = field(parent, name);
+    const std::string path = join(parent, name);
+    const bool present = parent.msg->GetReflection()->HasField(*parent.msg, fd);
+    if (required && !present) fail(parent.line, path, "missing (required section)");
+    const pb::TextFormat::ParseInfoTree* sub =
+        present && parent.tree ? parent.tree->GetTreeForNested(fd, -1) : nullptr;
+    return {&parent.msg->GetReflection()->GetMessage(*parent.msg, fd), sub, path,
+            line_of(parent, fd, -1)};
+  }
+
+  Section element(const Section& parent, const char* name, int index) const {
+    const pb::FieldDescriptor* fd = field(parent, name);
+    const pb::TextFormat::ParseInfoTree* sub =
+        parent.tree ? parent.tree->GetTreeForNested(fd, index) : nullptr;
+    return {&parent.msg->GetReflection()->GetRepeatedMessage(*parent.msg, fd, index), sub,
+            join(parent, name) + "[" + std::to_string(index) + "]", line_of(parent, fd, index)};
+  }
+
+  int count(const Section& s, const char* name) const {
+    return s.msg->GetReflection()->FieldSize(*s.msg, field(s, name));
+  }
+
+  // A field without a default in the schema must be given.
+  void require(const Section& s, const char* name) const {
+    const pb::FieldDescriptor* fd = field(s, name);
+    if (!fd->has_default_value() && !s.msg->GetReflection()->HasField(*s.msg, fd))
+      fail(s.line, join(s, name), "missing (required)");
+  }
+
+  double value(const Section& s, const char* name) const {
+    const pb::FieldDescriptor* fd = field(s, name);
+    const pb::Reflection* r = s.msg->GetReflection();
+    switch (fd->cpp_type()) {
+      case pb::FieldDescriptor::CPPTYPE_DOUBLE:
+        return r->GetDouble(*s.msg, fd);
+      case pb::FieldDescriptor::CPPTYPE_INT32:
+        return r->GetInt32(*s.msg, fd);
+      default:
+        return std::numeric_limits<double>::quiet_NaN();
+    }
+  }
+
+  // Value must be finite and strictly inside (lo, hi); closed ends when inclusive.
+  void range(const Section& s, const char* name, double lo, double hi, bool inclusive,
+             const char* why) const {
+    const double v = value(s, name);
+    const bool ok = std::isfinite(v) && (inclusive ? (v >= lo && v <= hi) : (v > lo && v < hi));
+    if (!ok) {
+      std::ostringstream os;
+      os << join(s, name) << " = " << v << ": " << why;
+      fail(line_of(s, field(s, name), -1), os.str());
+    }
+  }
+  void positive(const Section& s, const char* name) const {
+    require(s, name);
+    range(s, name, 0.0, std::numeric_limits<double>::infinity(), false, "must be positive");
+  }
+  void non_negative(const Section& s, const char* name) const {
+    range(s, name, 0.0, std::numeric_limits<double>::max(), true, "must not be negative");
+  }
+
+  [[noreturn]] void fail(int line, const std::string& path, const std::string& why) const {
+    fail(line, path + ": " + why);
+  }
+  [[noreturn]] void fail(int line, const std::string& text) const {
+    throw UserError(file_ + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + text);
+  }
+
+  static int line_of(const Section& s, const pb::FieldDescriptor* fd, int index) {
+    if (!s.tree) return s.line;
+    const pb::TextFormat::ParseLocation loc = s.tree->GetLocation(fd, index);
+    return loc.line >= 0 ? loc.line + 1 : s.line;
+  }
+
+ private:
+  static const pb::FieldDescriptor* field(const Section& s, const char* name) {
+    const pb::FieldDescriptor* fd = s.msg->GetDescriptor()->FindFieldByName(name);
+    if (!fd) throw std::logic_error(std::string("case schema has no field ") + name);
+    return fd;
+  }
+  static std::string join(const Section& s, const char* name) {
+    return s.path.empty() ? name : s.path + "." + name;
+  }
+
+  std::string file_;
+};
+
+void check_rectangle(const Checker& c, const Section& rect) {
+  const Section lo = c.child(rect, "lower", true);
+  const Section hi = c.child(rect, "upper", true);
+  const auto& l = static_cast<const config::Vector&>(*lo.msg);
+  const auto& u = static_cast<const config::Vector&>(*hi.msg);
+  if (!(u.x() > l.x() && u.y() > l.y()))
+    c.fail(hi.line, hi.path, "must lie above and to the right of " + lo.path);
+}
+
+void check_fluid(const Checker& c, const Section& fluid, bool coupled) {
+  c.positive(fluid, "density");
+  c.positive(fluid, "l0");
+  c.non_negative(fluid, "kinematic_viscosity");
+  c.range(fluid, "cfl", 0.0, 1.0, false, "Eq. 20 needs 0 < C < 1");
+  c.range(fluid, "gamma", 0.0, 1.0, true, "the source-term weight of Eq. 8 lies in [0, 1]");
+  c.non_negative(fluid, "fixed_dt");
+  c.range(fluid, "snapshot_every", 1, 1e9, true, "must be at least 1");
+  c.range(fluid, "series_every", 1, 1e9, true, "must be at least 1");
+  c.range(fluid, "ppe_tolerance", 0.0, 1.0, false, "must lie in (0, 1)");
+  c.range(fluid, "ppe_max_iterations", 1, 1e9, true, "must be at least 1");
+  c.range(fluid, "collision_distance", 0.0, 1.0, false, "is a fraction of l0 in (0, 1)");
+  c.range(fluid, "collision_restitution", 0.0, 1.0, true, "must lie in [0, 1]");
+  const auto& f = static_cast<const config::Fluid&>(*fluid.msg);
+  if (!coupled || f.has_tank()) check_rectangle(c, c.child(fluid, "tank", true));
+  if (c.count(fluid, "water") == 0)
+    c.fail(fluid.line, fluid.path + ".water", "at least one block is required");
+  for (int i = 0; i < c.count(fluid, "water"); ++i) {
+    const Section block = c.element(fluid, "water", i);
+    check_rectangle(c, block);
+    if (!f.has_tank()) continue;
+    const auto& w = static_cast<const config::Rectangle&>(*block.msg);
+    const auto& t = f.tank();
+    if (w.lower().x() < t.lower().x() || w.lower().y() < t.lower().y() ||
+        w.upper().x() > t.upper().x() || w.upper().y() > t.upper().y())
+      c.fail(block.line, block.path, "water lies outside fluid.tank");
+  }
+}
+
+void check_rigid(const Checker& c, const Section& rigid) {
+  c.positive(rigid, "mass");
+  c.positive(rigid, "moment_of_inertia");
+  c.require(rigid, "surface_nodes");
+  c.range(rigid, "surface_nodes", 3, 1e7, true, "a closed surface needs at least 3 nodes");
+}
+
+void check_coupling(const Checker& c, const Section& coupling) {
+  c.positive(coupling, "max_dt");
+  c.positive(coupling, "kfbi_radius");
+  c.positive(coupling, "heartbeat_interval");
+  c.positive(coupling, "participant_timeout");
+  c.positive(coupling, "connect_timeout");
+  const auto& k = static_cast<const config::Coupling&>(*coupling.msg);
+  if (k.participant_timeout() <= 2 * k.heartbeat_interval())
+    c.fail(Checker::line_of(
+               coupling, coupling.msg->GetDescriptor()->FindFieldByName("participant_timeout"), -1),
+           coupling.path + ".participant_timeout", "must exceed two heartbeat intervals");
+  const std::string& e = k.endpoint();
+  if (e.rfind("ipc://", 0) != 0 && e.rfind("tcp://", 0) != 0)
+    c.fail(
+        Checker::line_of(coupling, coupling.msg->GetDescriptor()->FindFieldByName("endpoint"), -1),
+        coupling.path + ".endpoint = \"" + e + "\"", "must start with ipc:// or tcp://");
+}
+
+}  // namespace
+
+config::Case load_case(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw UserError(path + ": cannot open case file");
+  std::stringstream text;
+  text << in.rdbuf();
+
+  config::Case cfg;
+  pb::TextFormat::ParseInfoTree tree;
+  FirstError errors;
+  pb::TextFormat::Parser parser;
+  parser.RecordErrorsTo(&errors);
+  parser.WriteLocationsTo(&tree);
+  if (!parser.ParseFromString(text.str(), &cfg))
+    throw UserError(path + ":" + (errors.message().empty() ? "1: cannot parse" : errors.message()));
+
+  const Checker c(path);
+  const Section root{&cfg, &tree, "", 0};
+  c.require(root, "name");
+  c.positive(root, "end_time");
+  c.child(root, "gravity", true);
+  const bool coupled = cfg.has_structure();
+  check_fluid(c, c.child(root, "fluid", true), coupled);
+  if (coupled) {
+    const Section structure = c.child(root, "structure", true);
+    c.range(structure, "series_every", 1, 1e9, true, "must be at least 1");
+    if (cfg.structure().solver() == "structure_rigid" || cfg.structure().has_rigid())
+      check_rigid(c, c.child(structure, "rigid", true));
+    check_coupling(c, c.child(root, "coupling", true));
+    const Section body = c.child(root, "body", true);
+    const Section circle = c.child(body, "circle", true);
+    c.child(circle, "center", true);
+    c.positive(circle, "radius");
+    const double r = cfg.body().circle().radius();
+    if (r < cfg.fluid().l0())
+      c.fail(Checker::line_of(circle, circle.msg->GetDescriptor()->FindFieldByName("radius"), -1),
+             circle.path + ".radius", "is smaller than fluid.l0");
+  }
+  return cfg;
+}
+
+}  // namespace mpsfem

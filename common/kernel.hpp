@@ -1,0 +1,11 @@
+#pragma once
+// The MPS kernel, shared by the fluid operators and by the KFBI mapping.
+
+namespace mpsfem {
+
+// Eq. 3: W(r) = re / (0.85 r + 0.15 re) - 1 for r < re, else 0. Bounded at r = 0 (W = 1/0.15 - 1).
+inline double kernel_weight(double r, double re) {
+  return r < re ? re / (0.85 * r + 0.15 * re) - 1.0 : 0.0;
+}
+
+}  // namespace mpsfem

@@ -1,0 +1,41 @@
+#pragma once
+// A table of named columns over time, written as CSV (header first, t first) and as HDF5
+// (one extendable dataset per column under /series), flushed every `flush_every` rows so that a
+// process that dies loses at most that many. A non-finite value is refused: no NaN is ever written.
+#include <hdf5.h>
+
+#include <cstdio>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace mpsfem {
+
+class TimeSeries {
+ public:
+  // h5_path may be empty for CSV only.
+  TimeSeries(const std::string& csv_path, const std::string& h5_path,
+             std::vector<std::string> columns, int flush_every = 64);
+  ~TimeSeries();
+  TimeSeries(const TimeSeries&) = delete;
+  TimeSeries& operator=(const TimeSeries&) = delete;
+
+  // One row, in column order; throws UserError naming the column on a non-finite value.
+  void append(std::span<const double> row);
+  void flush();
+  const std::vector<std::string>& columns() const { return columns_; }
+
+ private:
+  std::vector<std::string> columns_;
+  std::string csv_path_;
+  std::FILE* csv_ = nullptr;
+  hid_t file_ = -1;
+  std::vector<hid_t> datasets_;
+  std::vector<double> pending_;  // row-major rows not yet in the HDF5 file
+  std::vector<double> column_;   // one column of pending_, contiguous for H5Dwrite
+  hsize_t rows_written_ = 0;
+  int unflushed_rows_ = 0;
+  int flush_every_;
+};
+
+}  // namespace mpsfem

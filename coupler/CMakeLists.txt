@@ -1,0 +1,16 @@
+add_library(mpsfem_transport STATIC transport/link.cpp transport/session.cpp)
+target_include_directories(mpsfem_transport PUBLIC ${CPPZMQ_INCLUDE_DIR})
+target_link_libraries(mpsfem_transport PUBLIC mpsfem_common PkgConfig::ZMQ)
+
+add_library(mpsfem_adapter STATIC adapter/participant.cpp)
+target_link_libraries(mpsfem_adapter PUBLIC mpsfem_transport Threads::Threads)
+target_compile_definitions(mpsfem_adapter PRIVATE MPSFEM_VERSION="${PROJECT_VERSION}")
+
+add_library(mpsfem_mapping STATIC mapping/kfbi.cpp)
+target_link_libraries(mpsfem_mapping PUBLIC mpsfem_common Eigen3::Eigen)
+
+add_library(mpsfem_scheme STATIC scheme/css.cpp)
+target_link_libraries(mpsfem_scheme PUBLIC mpsfem_mapping mpsfem_transport)
+
+add_executable(coupler main.cpp)
+target_link_libraries(coupler PRIVATE mpsfem_scheme)

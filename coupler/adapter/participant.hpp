@@ -1,0 +1,90 @@
+#pragma once
+// The solver-side coupling API, the only coupling header a solver includes. It hides ZeroMQ and
+// Protocol Buffers behind six calls, in the spirit of preCICE's Participant:
+//
+//   Participant p(role, "my_solver", endpoint, timing);
+//   p.initialize(interface);                 // hello; returns once the coupler welcomes us
+//   while (true) {
+//     Decision d = p.negotiate(my_dt_max);   // Eq. 23 / subcycling, decided by the coupler
+//     if (d.stop) break;
+//     fluid: p.read_state() ... solve ... p.write_load(pressure)
+//     structure: p.write_state(u, v) ... p.read_load() ... solve d.subcycles steps
+//     p.advance(d.dt);
+//   }
+//   p.finalize();
+//
+// A heartbeat thread keeps the coupler informed while the solver computes; any failure of the
+// coupler (silence, shutdown, error) surfaces as UserError from the call that waits.
+#include <atomic>
+#include <mutex>
+#include <span>
+#include <string>
+#include <thread>
+
+#include "coupler/transport/link.hpp"
+#include "coupler/transport/session.hpp"
+
+namespace mpsfem::adapter {
+
+struct InterfaceMesh {
+  int dimension = 2;
+  std::span<const double> positions;       // reference configuration
+  std::span<const double> normals;         // unit, out of the body into the fluid
+  std::span<const double> areas;           // surface measure per point
+  std::span<const unsigned> connectivity;  // optional surface segments
+  double spacing = 0.0;                    // l0 for the fluid, node spacing for the structure
+};
+
+struct Decision {
+  double dt = 0.0;
+  unsigned subcycles = 1;
+  bool stop = false;
+};
+
+class Participant {
+ public:
+  Participant(wire::Role role, std::string solver_name, const std::string& endpoint,
+              transport::Timing timing);
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  void initialize(const InterfaceMesh& mesh);
+  Decision negotiate(double dt_max);
+  // Fluid: displacement and velocity of every interface particle for the coming step.
+  const wire::InterfaceState& read_state();
+  // Structure: pressure (consistent) or nodal force (conservative) for the coming step.
+  const wire::InterfaceLoad& read_load();
+  void write_state(std::span<const double> displacement, std::span<const double> velocity);
+  void write_load(std::span<const double> pressure, std::span<const double> total_force);
+  void advance(double dt);
+  void finalize();
+  // Tells the coupler this solver failed; never throws.
+  void fail(const std::string& message) noexcept;
+
+  double time() const { return time_; }
+  unsigned long step() const { return step_; }
+
+ private:
+  void send(wire::Envelope& env);
+  // Blocks for the next non-heartbeat message, which must be of `kind`.
+  wire::Envelope& receive(wire::Envelope::BodyCase kind, double timeout);
+  void heartbeat_loop();
+
+  wire::Role role_;
+  std::string name_;
+  transport::Timing timing_;
+  zmq::context_t context_;
+  transport::Link link_;
+  std::mutex link_mutex_;  // the heartbeat thread and the solver share the socket
+  std::atomic<bool> running_{true};
+  std::thread heartbeat_;
+  wire::Envelope in_, out_;
+  std::size_t points_ = 0;  // interface size, for length checks
+  int dimension_ = 2;
+  double time_ = 0.0;
+  unsigned long step_ = 0;
+  bool finalized_ = false;
+};
+
+}  // namespace mpsfem::adapter

@@ -1,0 +1,53 @@
+// The coupler daemon: reads the case, binds the endpoint, accepts one fluid and one structure
+// participant and runs the CSS scheme between them until end_time.
+#include <cstdio>
+
+#include "common/case_loader.hpp"
+#include "common/cli.hpp"
+#include "common/error.hpp"
+#include "coupler/scheme/css.hpp"
+
+namespace {
+
+int coupler_main(int argc, char** argv) {
+  using namespace mpsfem;
+  const CommandLine cl = parse_command_line(
+      argc, argv,
+      {"coupler",
+       "CSS coupling daemon with KFBI mapping between fluid and structure",
+       {{"--print participants", "print the solver executables the case names, then exit"}}});
+  const config::Case cfg = load_case(cl.case_file);
+  if (cl.extra.contains("--print")) {
+    if (cl.extra.at("--print") != "participants")
+      throw UserError("--print takes 'participants', not '" + cl.extra.at("--print") + "'");
+    std::printf("%s%s%s\n", cfg.fluid().solver().c_str(), cfg.has_structure() ? " " : "",
+                cfg.has_structure() ? cfg.structure().solver().c_str() : "");
+    return 0;
+  }
+  const std::string endpoint = cl.endpoint.empty() ? cfg.coupling().endpoint() : cl.endpoint;
+  const config::Coupling& k = cfg.coupling();
+  zmq::context_t context(1);
+  transport::Hub hub(context, endpoint);
+  transport::Session session(
+      hub, {k.heartbeat_interval(), k.participant_timeout(), k.connect_timeout()});
+  try {
+    session.accept();
+    std::fprintf(stderr, "coupler: %s and %s joined on %s\n",
+                 session.hello(wire::FLUID).solver_name().c_str(),
+                 session.hello(wire::STRUCTURE).solver_name().c_str(), endpoint.c_str());
+    scheme::Css css(cfg, session, cl.output_dir);
+    css.run();
+    session.close();
+  } catch (const std::exception& e) {
+    session.shutdown(e.what(), true);
+    throw;
+  }
+  std::fprintf(stderr, "coupler: finished %s at t = %g s\n", cfg.name().c_str(), cfg.end_time());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return mpsfem::run_main("coupler", coupler_main, argc, argv);
+}

@@ -1,0 +1,187 @@
+#include "coupler/scheme/css.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "coupler/scheme/time_step.hpp"
+
+namespace mpsfem::scheme {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double wall_seconds() {
+  return std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
+}
+
+void check_interface(const wire::Interface& iface, wire::Role role) {
+  const std::size_t dim = iface.dimension();
+  const std::size_t n = dim ? iface.positions_size() / dim : 0;
+  const std::string who = transport::role_name(role);
+  if (dim != 2)
+    throw transport::PeerFailure(role, who + " interface has dimension " + std::to_string(dim) +
+                                           "; this coupler maps 2D interfaces");
+  if (n == 0 || static_cast<std::size_t>(iface.positions_size()) != n * dim ||
+      static_cast<std::size_t>(iface.normals_size()) != n * dim ||
+      static_cast<std::size_t>(iface.areas_size()) != n)
+    throw transport::PeerFailure(
+        role, who + " interface arrays disagree: " + std::to_string(iface.positions_size()) +
+                  " position, " + std::to_string(iface.normals_size()) + " normal and " +
+                  std::to_string(iface.areas_size()) + " area values");
+}
+
+// -sum p n A: the force the pressure exerts on the body (normals point into the fluid).
+void pressure_force(const wire::Interface& iface, const double* pressure, int dim, double* force) {
+  for (int d = 0; d < dim; ++d) force[d] = 0.0;
+  for (int i = 0; i < iface.areas_size(); ++i)
+    for (int d = 0; d < dim; ++d)
+      force[d] -= pressure[i] * iface.normals(i * dim + d) * iface.areas(i);
+}
+
+}  // namespace
+
+Css::Css(const config::Case& cfg, transport::Session& session, const std::string& output_dir)
+    : cfg_(cfg), session_(session), dim_(2) {
+  const wire::Interface& fluid = session.hello(wire::FLUID).interface();
+  const wire::Interface& structure = session.hello(wire::STRUCTURE).interface();
+  check_interface(fluid, wire::FLUID);
+  check_interface(structure, wire::STRUCTURE);
+  const double radius = cfg.coupling().kfbi_radius() * fluid.spacing();
+  kfbi_ = std::make_unique<mapping::Kfbi>(
+      std::span(structure.positions().data(), structure.positions_size()),
+      std::span(fluid.positions().data(), fluid.positions_size()), dim_, radius);
+  particle_force_.resize(fluid.positions_size());
+  series_ = std::make_unique<TimeSeries>(
+      output_dir + "/coupler_series.csv", output_dir + "/coupler.h5",
+      std::vector<std::string>{"t", "dt", "subcycles", "fx_fluid", "fy_fluid", "fx_structure",
+                               "fy_structure", "mismatch", "map_seconds", "step_seconds"});
+  row_.resize(series_->columns().size());
+}
+
+void Css::exchange_state() {
+  const wire::Envelope in = session_.expect(wire::STRUCTURE, wire::Envelope::kState);
+  const wire::InterfaceState& s = in.state();
+  const int n_nodes = kfbi_->nodes(), n_particles = kfbi_->particles();
+  if (s.displacement_size() != n_nodes * dim_ || s.velocity_size() != n_nodes * dim_)
+    throw transport::PeerFailure(
+        wire::STRUCTURE, "structure sent a state of " + std::to_string(s.displacement_size()) +
+                             " values for " + std::to_string(n_nodes) + " nodes in 2D");
+  wire::InterfaceState& out = *to_fluid_.mutable_state();
+  out.set_step(s.step());
+  out.set_time(s.time());
+  out.mutable_displacement()->Resize(n_particles * dim_, 0.0);
+  out.mutable_velocity()->Resize(n_particles * dim_, 0.0);
+  kfbi_->nodes_to_particles(
+      std::span(s.displacement().data(), s.displacement_size()), dim_,
+      std::span(out.mutable_displacement()->mutable_data(), n_particles * dim_));
+  kfbi_->nodes_to_particles(std::span(s.velocity().data(), s.velocity_size()), dim_,
+                            std::span(out.mutable_velocity()->mutable_data(), n_particles * dim_));
+  session_.send(wire::FLUID, to_fluid_);
+}
+
+void Css::exchange_load(double time, double dt, unsigned subcycles, double step_start_wall) {
+  const wire::Envelope in = session_.expect(wire::FLUID, wire::Envelope::kLoad);
+  const wire::InterfaceLoad& l = in.load();
+  const int n_nodes = kfbi_->nodes(), n_particles = kfbi_->particles();
+  if (l.pressure_size() != n_particles)
+    throw transport::PeerFailure(wire::FLUID, "fluid sent " + std::to_string(l.pressure_size()) +
+                                                  " pressures for " + std::to_string(n_particles) +
+                                                  " interface particles");
+  const double map_start = wall_seconds();
+  const wire::Interface& fluid = session_.hello(wire::FLUID).interface();
+  const wire::Interface& structure = session_.hello(wire::STRUCTURE).interface();
+  double f_fluid[2], f_structure[2] = {0.0, 0.0};
+  if (l.total_force_size() == dim_) {
+    f_fluid[0] = l.total_force(0);
+    f_fluid[1] = l.total_force(1);
+  } else {
+    pressure_force(fluid, l.pressure().data(), dim_, f_fluid);
+  }
+  wire::InterfaceLoad& out = *to_structure_.mutable_load();
+  out.set_step(l.step());
+  out.set_time(l.time());
+  out.mutable_total_force()->Assign(f_fluid, f_fluid + dim_);
+  if (cfg_.coupling().force_transfer() == config::Coupling::CONSERVATIVE) {
+    for (int j = 0; j < n_particles; ++j)
+      for (int d = 0; d < dim_; ++d)
+        particle_force_[j * dim_ + d] =
+            -l.pressure(j) * fluid.normals(j * dim_ + d) * fluid.areas(j);
+    out.clear_pressure();
+    out.mutable_nodal_force()->Resize(n_nodes * dim_, 0.0);
+    kfbi_->lump_forces_to_nodes(
+        particle_force_, dim_,
+        std::span(out.mutable_nodal_force()->mutable_data(), n_nodes * dim_));
+    for (int i = 0; i < n_nodes; ++i)
+      for (int d = 0; d < dim_; ++d) f_structure[d] += out.nodal_force(i * dim_ + d);
+  } else {
+    out.clear_nodal_force();
+    out.mutable_pressure()->Resize(n_nodes, 0.0);
+    kfbi_->particles_to_nodes(std::span(l.pressure().data(), n_particles), 1,
+                              std::span(out.mutable_pressure()->mutable_data(), n_nodes));
+    pressure_force(structure, out.pressure().data(), dim_, f_structure);
+  }
+  const double map_seconds = wall_seconds() - map_start;
+  session_.send(wire::STRUCTURE, to_structure_);
+
+  const double norm = std::hypot(f_fluid[0], f_fluid[1]);
+  const double gap = std::hypot(f_fluid[0] - f_structure[0], f_fluid[1] - f_structure[1]);
+  row_ = {time + dt,
+          dt,
+          static_cast<double>(subcycles),
+          f_fluid[0],
+          f_fluid[1],
+          f_structure[0],
+          f_structure[1],
+          norm > 0.0 ? gap / norm : gap,
+          map_seconds,
+          wall_seconds() - step_start_wall};
+  series_->append(row_);
+}
+
+void Css::run() {
+  const double end_time = cfg_.end_time();
+  for (wire::Role role : {wire::FLUID, wire::STRUCTURE}) {
+    wire::Envelope welcome;
+    welcome.mutable_welcome()->set_end_time(end_time);
+    const wire::Role other = role == wire::FLUID ? wire::STRUCTURE : wire::FLUID;
+    welcome.mutable_welcome()->set_interface_points(session_.hello(other).interface().areas_size());
+    session_.send(role, welcome);
+  }
+  double time = 0.0;
+  for (unsigned long step = 0;; ++step) {
+    const double step_start = wall_seconds();
+    const wire::Envelope pf = session_.expect(wire::FLUID, wire::Envelope::kDtProposal);
+    const wire::Envelope ps = session_.expect(wire::STRUCTURE, wire::Envelope::kDtProposal);
+    for (const auto* p : {&pf, &ps})
+      if (p->dt_proposal().step() != step || !(p->dt_proposal().dt_max() > 0.0)) {
+        const wire::Role who = p == &pf ? wire::FLUID : wire::STRUCTURE;
+        throw transport::PeerFailure(
+            who, std::string(transport::role_name(who)) +
+                     " proposed dt_max = " + std::to_string(p->dt_proposal().dt_max()) +
+                     " at step " + std::to_string(p->dt_proposal().step()) + " (coupler at step " +
+                     std::to_string(step) + ")");
+      }
+    const double time_left = end_time - time;
+    wire::DtDecision& d = *decision_.mutable_dt_decision();
+    d.set_step(step);
+    d.set_time(time);
+    // Stop when what is left is round-off of the last step.
+    d.set_stop(time_left <= 1e-9 * end_time);
+    const StepDecision sd =
+        decide_step(pf.dt_proposal().dt_max(), ps.dt_proposal().dt_max(), cfg_.coupling().max_dt(),
+                    time_left, cfg_.coupling().time_step_rule());
+    d.set_dt(sd.dt);
+    d.set_subcycles(sd.subcycles);
+    session_.send(wire::FLUID, decision_);
+    session_.send(wire::STRUCTURE, decision_);
+    if (d.stop()) break;
+    exchange_state();
+    exchange_load(time, sd.dt, sd.subcycles, step_start);
+    time += sd.dt;
+  }
+  series_->flush();
+}
+
+}  // namespace mpsfem::scheme

@@ -1,0 +1,41 @@
+#pragma once
+// Conventional sequential staggered (CSS) coupling, one step:
+//   1. both solvers propose their largest stable dt; the coupler decides (time_step.hpp);
+//   2. the structure sends its interface state at t_n; it is mapped to the fluid's interface
+//      particles (Eq. 27) and sent to the fluid;
+//   3. the fluid advances to t_n+1 and returns interface pressures; they are mapped to the
+//      structure's nodes (Eq. 26, or conservatively) and sent to the structure, which advances.
+// Each arrow crosses a process boundary once per step and nothing flows back inside a step.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "case.pb.h"
+#include "common/time_series.hpp"
+#include "coupler/mapping/kfbi.hpp"
+#include "coupler/transport/session.hpp"
+
+namespace mpsfem::scheme {
+
+class Css {
+ public:
+  // Builds the KFBI mapping from the participants' hellos.
+  Css(const config::Case& cfg, transport::Session& session, const std::string& output_dir);
+  // Runs to end_time; throws PeerFailure (or UserError) on any fault.
+  void run();
+
+ private:
+  void exchange_state();
+  void exchange_load(double time, double dt, unsigned subcycles, double step_start_wall);
+
+  const config::Case& cfg_;
+  transport::Session& session_;
+  int dim_;
+  std::unique_ptr<mapping::Kfbi> kfbi_;
+  std::unique_ptr<TimeSeries> series_;
+  wire::Envelope to_fluid_, to_structure_, decision_;
+  std::vector<double> particle_force_;  // conservative transfer: -p n A per particle
+  std::vector<double> row_;
+};
+
+}  // namespace mpsfem::scheme

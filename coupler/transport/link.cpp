@@ -1,0 +1,151 @@
+#include "coupler/transport/link.hpp"
+
+#include <sys/socket.h>
+#include <sys/un.h>
+#include <unistd.h>
+
+#include <cstring>
+
+#include "common/error.hpp"
+
+namespace mpsfem::transport {
+
+const char* kind_name(wire::Envelope::BodyCase kind) {
+  switch (kind) {
+    case wire::Envelope::kHello:
+      return "hello";
+    case wire::Envelope::kWelcome:
+      return "welcome";
+    case wire::Envelope::kDtProposal:
+      return "dt_proposal";
+    case wire::Envelope::kDtDecision:
+      return "dt_decision";
+    case wire::Envelope::kState:
+      return "state";
+    case wire::Envelope::kLoad:
+      return "load";
+    case wire::Envelope::kHeartbeat:
+      return "heartbeat";
+    case wire::Envelope::kShutdown:
+      return "shutdown";
+    case wire::Envelope::kError:
+      return "error";
+    case wire::Envelope::BODY_NOT_SET:
+      break;
+  }
+  return "empty";
+}
+
+const char* role_name(wire::Role role) {
+  switch (role) {
+    case wire::FLUID:
+      return "fluid";
+    case wire::STRUCTURE:
+      return "structure";
+    default:
+      return "unknown role";
+  }
+}
+
+zmq::message_t Codec::encode(const wire::Envelope& env) {
+  env.SerializeToString(&buffer_);
+  return zmq::message_t(buffer_.data(), buffer_.size());
+}
+
+bool Codec::decode(const zmq::message_t& frame, wire::Envelope& env) {
+  return frame.size() <= static_cast<size_t>(kMaxMessageBytes) &&
+         env.ParseFromArray(frame.data(), static_cast<int>(frame.size()));
+}
+
+namespace {
+
+// Last messages (a stop, a goodbye) get this long to leave when a socket closes; a dead peer
+// cannot hold an exit up for longer.
+constexpr int kLingerMs = 1000;
+
+// libzmq replaces a stale ipc socket file silently, so a second coupler on the same path would
+// steal the first one's participants; refuse when something still listens there.
+void ensure_ipc_free(const std::string& endpoint) {
+  const std::string path = endpoint.substr(6);
+  sockaddr_un addr{};
+  if (path.size() >= sizeof(addr.sun_path)) throw UserError("ipc path too long: " + endpoint);
+  addr.sun_family = AF_UNIX;
+  std::strncpy(addr.sun_path, path.c_str(), sizeof(addr.sun_path) - 1);
+  const int fd = ::socket(AF_UNIX, SOCK_STREAM, 0);
+  const bool listening = ::connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)) == 0;
+  ::close(fd);
+  if (listening) throw UserError("endpoint " + endpoint + " is already in use by another process");
+}
+
+}  // namespace
+
+Hub::Hub(zmq::context_t& context, const std::string& endpoint)
+    : socket_(context, zmq::socket_type::router) {
+  socket_.set(zmq::sockopt::linger, kLingerMs);
+  socket_.set(zmq::sockopt::maxmsgsize, kMaxMessageBytes);
+  socket_.set(zmq::sockopt::router_mandatory, true);
+  if (endpoint.rfind("ipc://", 0) == 0) ensure_ipc_free(endpoint);
+  try {
+    socket_.bind(endpoint);
+  } catch (const zmq::error_t& e) {
+    throw UserError("cannot bind " + endpoint + ": " + e.what());
+  }
+}
+
+bool Hub::send(const std::string& peer, const wire::Envelope& env) {
+  try {
+    socket_.send(zmq::buffer(peer), zmq::send_flags::sndmore | zmq::send_flags::dontwait);
+    socket_.send(codec_.encode(env), zmq::send_flags::dontwait);
+    return true;
+  } catch (const zmq::error_t&) {
+    return false;  // EHOSTUNREACH: the peer disconnected
+  }
+}
+
+bool Hub::receive(std::string& peer, wire::Envelope& env, bool& malformed,
+                  std::chrono::milliseconds timeout) {
+  zmq::pollitem_t item{socket_.handle(), 0, ZMQ_POLLIN, 0};
+  if (zmq::poll(&item, 1, timeout) == 0) return false;
+  zmq::message_t id, frame;
+  (void)socket_.recv(id);
+  peer.assign(static_cast<const char*>(id.data()), id.size());
+  malformed = !id.more();
+  if (id.more()) {
+    (void)socket_.recv(frame);
+    while (frame.more()) {  // drop extra frames: one envelope per message
+      zmq::message_t extra;
+      (void)socket_.recv(extra);
+      frame.swap(extra);
+      malformed = true;
+    }
+    malformed = malformed || !Codec::decode(frame, env);
+  }
+  return true;
+}
+
+Link::Link(zmq::context_t& context, const std::string& endpoint)
+    : socket_(context, zmq::socket_type::dealer) {
+  socket_.set(zmq::sockopt::linger, kLingerMs);
+  socket_.set(zmq::sockopt::maxmsgsize, kMaxMessageBytes);
+  try {
+    socket_.connect(endpoint);
+  } catch (const zmq::error_t& e) {
+    throw UserError("cannot connect to " + endpoint + ": " + e.what());
+  }
+}
+
+void Link::send(const wire::Envelope& env) {
+  (void)socket_.send(codec_.encode(env), zmq::send_flags::dontwait);
+}
+
+bool Link::receive(wire::Envelope& env, std::chrono::milliseconds timeout) {
+  zmq::pollitem_t item{socket_.handle(), 0, ZMQ_POLLIN, 0};
+  if (zmq::poll(&item, 1, timeout) == 0) return false;
+  zmq::message_t frame;
+  (void)socket_.recv(frame);
+  if (frame.more() || !Codec::decode(frame, env))
+    throw UserError("malformed message from the coupler");
+  return true;
+}
+
+}  // namespace mpsfem::transport

@@ -1,0 +1,67 @@
+// structure_rigid: the rigid-body structure participant, an alternative to structure_fem that
+// speaks the same protocol. Writes OUTPUT/structure_series.csv (and structure.h5).
+#include <cstdio>
+#include <limits>
+
+#include "common/case_loader.hpp"
+#include "common/cli.hpp"
+#include "common/error.hpp"
+#include "common/time_series.hpp"
+#include "coupler/adapter/participant.hpp"
+#include "structure_rigid/rigid_body.hpp"
+
+namespace {
+
+using namespace mpsfem;
+
+void record(TimeSeries& series, double t, const rigid::RigidBody& body, const Eigen::Vector3d& f) {
+  const double row[] = {
+      t,     body.q().x(), body.q().y(), body.q().z(), body.v().x(), body.v().y(), body.v().z(),
+      f.x(), f.y()};
+  series.append(row);
+}
+
+int rigid_main(int argc, char** argv) {
+  const CommandLine cl =
+      parse_command_line(argc, argv, {"structure_rigid", "rigid-body structure participant", {}});
+  const config::Case cfg = load_case(cl.case_file);
+  if (!cfg.has_structure() || !cfg.structure().has_rigid())
+    throw UserError(cl.case_file + ": structure.rigid missing (required by structure_rigid)");
+  rigid::RigidBody body(cfg);
+  const config::Coupling& k = cfg.coupling();
+  adapter::Participant participant(
+      wire::STRUCTURE, "structure_rigid", cl.endpoint.empty() ? k.endpoint() : cl.endpoint,
+      {k.heartbeat_interval(), k.participant_timeout(), k.connect_timeout()});
+  try {
+    participant.initialize({2, body.reference_positions(), body.reference_normals(), body.areas(),
+                            body.segments(), body.areas().front()});
+    TimeSeries series(cl.output_dir + "/structure_series.csv", cl.output_dir + "/structure.h5",
+                      {"t", "x", "y", "theta", "vx", "vy", "omega", "fx", "fy"});
+    std::vector<double> displacement(2 * body.nodes()), velocity(2 * body.nodes());
+    Eigen::Vector3d load = Eigen::Vector3d::Zero();
+    record(series, 0.0, body, load);
+    for (unsigned long step = 0;; ++step) {
+      // Newmark is unconditionally stable for a rigid body: no limit of our own.
+      const adapter::Decision d = participant.negotiate(std::numeric_limits<double>::infinity());
+      if (d.stop) break;
+      body.interface_state(displacement, velocity);
+      participant.write_state(displacement, velocity);
+      load = body.resultant(participant.read_load());
+      for (unsigned s = 0; s < d.subcycles; ++s) body.step(d.dt / d.subcycles, load);
+      participant.advance(d.dt);
+      if ((step + 1) % cfg.structure().series_every() == 0)
+        record(series, participant.time(), body, load);
+    }
+    participant.finalize();
+  } catch (const std::exception& e) {
+    participant.fail(e.what());
+    throw;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return mpsfem::run_main("structure_rigid", rigid_main, argc, argv);
+}

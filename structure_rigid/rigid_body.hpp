@@ -1,0 +1,49 @@
+#pragma once
+// A rigid body in the plane: three degrees of freedom (x, y, theta) about its centre, a surface
+// of interface nodes on a circle, gravity, optional fixed degrees of freedom, integrated by
+// Newmark's average acceleration (Eqs. 14-15 with beta = 1/4, gamma = 1/2).
+#include <Eigen/Dense>
+#include <span>
+#include <vector>
+
+#include "case.pb.h"
+#include "coupling.pb.h"
+
+namespace mpsfem::rigid {
+
+class RigidBody {
+ public:
+  explicit RigidBody(const config::Case& cfg);
+
+  int nodes() const { return static_cast<int>(areas_.size()); }
+  // Reference configuration of the interface, for the coupler's hello.
+  const std::vector<double>& reference_positions() const { return positions0_; }
+  const std::vector<double>& reference_normals() const { return normals0_; }
+  const std::vector<double>& areas() const { return areas_; }
+  const std::vector<unsigned>& segments() const { return segments_; }
+
+  // Displacement from the reference and velocity of every node, interleaved (x, y).
+  void interface_state(std::span<double> displacement, std::span<double> velocity) const;
+  // Resultant (fx, fy, torque) of a load from the coupler, on the current configuration.
+  Eigen::Vector3d resultant(const wire::InterfaceLoad& load) const;
+  // Eqs. 14-15: one step of dt under the given fluid load (gravity is added here).
+  void step(double dt, const Eigen::Vector3d& fluid_load);
+
+  const Eigen::Vector3d& q() const { return q_; }  // x, y, theta
+  const Eigen::Vector3d& v() const { return v_; }
+  const Eigen::Vector3d& a() const { return a_; }
+
+ private:
+  Eigen::Vector3d acceleration(const Eigen::Vector3d& fluid_load) const;
+
+  Eigen::Vector3d mass_;  // m, m, I
+  Eigen::Vector3d free_;  // 1 for a free degree of freedom, 0 for a fixed one
+  Eigen::Vector3d gravity_load_;
+  Eigen::Vector3d q0_, q_, v_, a_;
+  bool started_ = false;
+  std::vector<double> offsets_;  // node positions relative to the centre, reference
+  std::vector<double> positions0_, normals0_, areas_;
+  std::vector<unsigned> segments_;
+};
+
+}  // namespace mpsfem::rigid

@@ -1,0 +1,22 @@
+include(GoogleTest)
+
+add_executable(hydrostatic_fluid support/hydrostatic_fluid.cpp)
+target_link_libraries(hydrostatic_fluid PRIVATE mpsfem_adapter)
+
+function(mpsfem_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main mpsfem_scheme mpsfem_adapter mpsfem_rigid)
+  target_compile_definitions(${name} PRIVATE
+    MPSFEM_BIN_DIR="${CMAKE_BINARY_DIR}/bin" MPSFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30)
+endfunction()
+
+mpsfem_test(test_kfbi coupler/test_kfbi.cpp)
+mpsfem_test(test_case_loader common/test_case_loader.cpp)
+mpsfem_test(test_protocol coupler/test_protocol.cpp)
+mpsfem_test(test_rigid_body structure_rigid/test_rigid_body.cpp)
+mpsfem_test(test_coupled_standin integration/test_coupled_standin.cpp)
+add_dependencies(test_coupled_standin coupler structure_rigid hydrostatic_fluid)
+
+add_test(NAME run_script_reports_failed_process
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/run_script_fault.sh ${CMAKE_BINARY_DIR})

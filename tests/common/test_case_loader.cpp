@@ -1,0 +1,82 @@
+// Case files: bad input stops with one line naming file, line and field.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+
+#include "common/case_loader.hpp"
+#include "common/error.hpp"
+
+namespace {
+
+const std::string kGood = R"(name: "t"
+end_time: 0.1
+gravity { y: -9.81 }
+fluid {
+  density: 1000
+  l0: 0.01
+  tank { lower { x: 0 y: 0 } upper { x: 1 y: 1 } }
+  water { lower { x: 0 y: 0 } upper { x: 0.5 y: 0.5 } }
+}
+)";
+
+std::string error_of(const std::string& text) {
+  const std::string path = ::testing::TempDir() + "/case_under_test.case";
+  std::ofstream(path) << text;
+  try {
+    mpsfem::load_case(path);
+  } catch (const mpsfem::UserError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string replace(std::string s, const std::string& from, const std::string& to) {
+  return s.replace(s.find(from), from.size(), to);
+}
+
+TEST(CaseLoader, AcceptsAValidCase) {
+  EXPECT_EQ(error_of(kGood), "");
+}
+
+TEST(CaseLoader, UnknownFieldNamesLineAndField) {
+  const std::string e = error_of(replace(kGood, "l0: 0.01", "l0: 0.01\n  viscosity: 1"));
+  EXPECT_NE(e.find("case_under_test.case:7:"), std::string::npos) << e;
+  EXPECT_NE(e.find("viscosity"), std::string::npos) << e;
+}
+
+TEST(CaseLoader, NegativeDensityNamesLineFieldAndValue) {
+  const std::string e = error_of(replace(kGood, "density: 1000", "density: -1000"));
+  EXPECT_NE(e.find(":5: fluid.density = -1000: must be positive"), std::string::npos) << e;
+}
+
+TEST(CaseLoader, ZeroSpacingIsRefused) {
+  const std::string e = error_of(replace(kGood, "l0: 0.01", "l0: 0"));
+  EXPECT_NE(e.find(":6: fluid.l0 = 0: must be positive"), std::string::npos) << e;
+}
+
+TEST(CaseLoader, MissingRequiredValueNamesTheField) {
+  const std::string e = error_of(replace(kGood, "  density: 1000\n", ""));
+  EXPECT_NE(e.find("fluid.density: missing"), std::string::npos) << e;
+}
+
+TEST(CaseLoader, WaterOutsideTheTankIsRefused) {
+  const std::string e = error_of(replace(kGood, "x: 0.5 y: 0.5", "x: 1.5 y: 0.5"));
+  EXPECT_NE(e.find("fluid.water[0]: water lies outside fluid.tank"), std::string::npos) << e;
+}
+
+TEST(CaseLoader, CflOutsideItsRangeIsRefused) {
+  const std::string e = error_of(replace(kGood, "l0: 0.01", "l0: 0.01\n  cfl: 1.5"));
+  EXPECT_NE(e.find(":7: fluid.cfl = 1.5"), std::string::npos) << e;
+}
+
+TEST(CaseLoader, MissingFileIsAClearError) {
+  try {
+    mpsfem::load_case("/nonexistent/x.case");
+    FAIL();
+  } catch (const mpsfem::UserError& e) {
+    EXPECT_EQ(std::string(e.what()), "/nonexistent/x.case: cannot open case file");
+  }
+}
+
+}  // namespace

@@ -1,0 +1,185 @@
+// The wire protocol: every message survives a round trip, and the coupler answers each kind of
+// bad input with one clear error instead of a crash or a hang.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "coupler/transport/link.hpp"
+#include "tests/support/process.hpp"
+
+namespace {
+
+using namespace mpsfem;
+using mpsfem::testing::Process;
+
+const std::string kBin = MPSFEM_BIN_DIR;
+const std::string kCase = std::string(MPSFEM_SOURCE_DIR) + "/tests/cases/standin_long.case";
+
+wire::Envelope roundtrip(const wire::Envelope& in) {
+  transport::Codec codec;
+  const zmq::message_t frame = codec.encode(in);
+  wire::Envelope out;
+  EXPECT_TRUE(transport::Codec::decode(frame, out));
+  return out;
+}
+
+TEST(Protocol, EveryMessageRoundTrips) {
+  std::vector<wire::Envelope> all(9);
+  for (auto& e : all) e.set_protocol_version(transport::kProtocolVersion);
+  auto* h = all[0].mutable_hello();
+  h->set_role(wire::STRUCTURE);
+  h->set_solver_name("s");
+  h->mutable_interface()->set_dimension(2);
+  h->mutable_interface()->add_positions(0.5);
+  h->mutable_interface()->add_connectivity(3);
+  all[1].mutable_welcome()->set_end_time(0.2);
+  all[2].mutable_dt_proposal()->set_dt_max(1e-4);
+  all[3].mutable_dt_decision()->set_subcycles(14);
+  all[4].mutable_state()->add_displacement(-1e-3);
+  all[5].mutable_load()->add_pressure(2943.0);
+  all[6].mutable_heartbeat();
+  all[7].mutable_shutdown()->set_reason("done");
+  all[8].mutable_error()->set_code(wire::Error::BAD_LENGTH);
+  for (const auto& e : all) {
+    const wire::Envelope back = roundtrip(e);
+    EXPECT_EQ(back.SerializeAsString(), e.SerializeAsString());
+    EXPECT_EQ(back.body_case(), e.body_case());
+  }
+}
+
+TEST(Protocol, GarbageFrameIsNotAnEnvelope) {
+  const std::string junk = "\xff\xff\xff\xff\x0f not a protobuf";
+  wire::Envelope out;
+  EXPECT_FALSE(transport::Codec::decode(zmq::message_t(junk.data(), junk.size()), out));
+}
+
+// A coupler process on a private endpoint, and raw links that play its participants.
+class CouplerUnderTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = ::testing::TempDir() + "/protocol_" + std::to_string(::getpid()) + "_" +
+           ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    std::filesystem::create_directories(dir_);
+    endpoint_ = "ipc://" + dir_ + "/c.sock";
+    coupler_ = std::make_unique<Process>(
+        std::vector<std::string>{kBin + "/coupler", "--case", kCase, "--output", dir_, "--endpoint",
+                                 endpoint_},
+        dir_ + "/coupler.log");
+    // Wait for the bind, so that the order in which raw links say hello is the order sent.
+    for (int i = 0; i < 500 && !std::filesystem::exists(dir_ + "/c.sock"); ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  wire::Envelope hello(wire::Role role, unsigned version = transport::kProtocolVersion) {
+    wire::Envelope e;
+    e.set_protocol_version(version);
+    e.mutable_hello()->set_role(role);
+    e.mutable_hello()->set_solver_name("raw");
+    auto* i = e.mutable_hello()->mutable_interface();
+    i->set_dimension(2);
+    i->set_spacing(0.002);
+    for (double x : {0.0, 0.001}) {  // two points, close enough to map onto each other
+      i->add_positions(x);
+      i->add_positions(0.0);
+      i->add_normals(0.0);
+      i->add_normals(1.0);
+      i->add_areas(0.001);
+    }
+    return e;
+  }
+  // Next message that is not a heartbeat, within 5 s.
+  wire::Envelope next(transport::Link& link) {
+    wire::Envelope e;
+    for (int i = 0; i < 500; ++i) {
+      if (link.receive(e, std::chrono::milliseconds(10)) && !e.has_heartbeat()) return e;
+    }
+    ADD_FAILURE() << "no answer from the coupler";
+    return e;
+  }
+  std::string dir_, endpoint_;
+  zmq::context_t ctx_{1};
+  std::unique_ptr<Process> coupler_;
+};
+
+TEST_F(CouplerUnderTest, WrongProtocolVersionIsRefused) {
+  transport::Link link(ctx_, endpoint_);
+  link.send(hello(wire::FLUID, 99));
+  const wire::Envelope e = next(link);
+  ASSERT_TRUE(e.has_error());
+  EXPECT_EQ(e.error().code(), wire::Error::PROTOCOL_VERSION);
+  EXPECT_NE(e.error().message().find("version 99"), std::string::npos) << e.error().message();
+}
+
+TEST_F(CouplerUnderTest, SecondParticipantWithTheSameRoleIsRefused) {
+  transport::Link first(ctx_, endpoint_), second(ctx_, endpoint_);
+  first.send(hello(wire::FLUID));
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  second.send(hello(wire::FLUID));
+  const wire::Envelope e = next(second);
+  ASSERT_TRUE(e.has_error());
+  EXPECT_EQ(e.error().code(), wire::Error::DUPLICATE_ROLE);
+}
+
+TEST_F(CouplerUnderTest, MessageOfTheWrongTypeStopsTheRunNamingTheSender) {
+  transport::Link fluid(ctx_, endpoint_), structure(ctx_, endpoint_);
+  fluid.send(hello(wire::FLUID));
+  structure.send(hello(wire::STRUCTURE));
+  ASSERT_TRUE(next(fluid).has_welcome());
+  ASSERT_TRUE(next(structure).has_welcome());
+  wire::Envelope wrong;
+  wrong.set_protocol_version(transport::kProtocolVersion);
+  wrong.mutable_state()->add_displacement(0.0);
+  fluid.send(wrong);  // a state where a dt proposal is due
+  const wire::Envelope e = next(structure);
+  ASSERT_TRUE(e.has_error());
+  EXPECT_NE(e.error().message().find(
+                "fluid participant (raw) sent state where the protocol expects dt_proposal"),
+            std::string::npos)
+      << e.error().message();
+  EXPECT_EQ(coupler_->wait(5), 1);
+}
+
+TEST_F(CouplerUnderTest, ArrayOfTheWrongLengthStopsTheRun) {
+  transport::Link fluid(ctx_, endpoint_), structure(ctx_, endpoint_);
+  fluid.send(hello(wire::FLUID));
+  structure.send(hello(wire::STRUCTURE));
+  ASSERT_TRUE(next(fluid).has_welcome());
+  ASSERT_TRUE(next(structure).has_welcome());
+  wire::Envelope p;
+  p.set_protocol_version(transport::kProtocolVersion);
+  p.mutable_dt_proposal()->set_dt_max(1e-4);
+  fluid.send(p);
+  structure.send(p);
+  ASSERT_TRUE(next(fluid).has_dt_decision());
+  ASSERT_TRUE(next(structure).has_dt_decision());
+  wire::Envelope s;
+  s.set_protocol_version(transport::kProtocolVersion);
+  s.mutable_state()->add_displacement(0.0);  // 1 value for 2 nodes in 2D
+  s.mutable_state()->add_velocity(0.0);
+  structure.send(s);
+  const wire::Envelope e = next(fluid);
+  ASSERT_TRUE(e.has_error());
+  EXPECT_NE(e.error().message().find("structure sent a state of 1 values for 2 nodes"),
+            std::string::npos)
+      << e.error().message();
+  EXPECT_EQ(coupler_->wait(5), 1);
+}
+
+TEST_F(CouplerUnderTest, EndpointAlreadyInUseIsRefused) {
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // let the first one bind
+  Process second(
+      {kBin + "/coupler", "--case", kCase, "--output", dir_ + "/2", "--endpoint", endpoint_},
+      dir_ + "/coupler2.log");
+  EXPECT_EQ(second.wait(5), 1);
+  EXPECT_NE(second.log().find("already in use"), std::string::npos) << second.log();
+}
+
+TEST_F(CouplerUnderTest, NoParticipantsIsATimeoutNotAHang) {
+  // standin_long.case keeps the default connect timeout of 30 s; the coupler must still be
+  // waiting (not crashed) after a moment, and exit cleanly when killed.
+  EXPECT_EQ(coupler_->wait(0.3), -1);
+  coupler_->kill(SIGTERM);
+  EXPECT_NE(coupler_->wait(5), -1);
+}
+
+}  // namespace

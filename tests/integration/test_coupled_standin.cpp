@@ -1,0 +1,86 @@
+// End to end with real processes: coupler + structure_rigid + the hydrostatic stand-in fluid.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+#include "tests/support/csv.hpp"
+#include "tests/support/process.hpp"
+
+namespace {
+
+using mpsfem::testing::Process;
+
+const std::string kBin = MPSFEM_BIN_DIR;
+const std::string kCases = std::string(MPSFEM_SOURCE_DIR) + "/tests/cases/";
+constexpr double kRho = 1000.0, kG = 9.81, kR = 0.055;
+
+struct CoupledRun {
+  std::string out, endpoint;
+  std::unique_ptr<Process> coupler, structure, fluid;
+};
+
+CoupledRun launch(const std::string& case_name) {
+  CoupledRun r;
+  r.out = ::testing::TempDir() + "/" + case_name + "_" + std::to_string(::getpid());
+  std::filesystem::create_directories(r.out);
+  r.endpoint = "ipc://" + r.out + "/coupler.sock";
+  const std::string c = kCases + case_name + ".case";
+  auto start = [&](const std::string& exe) {
+    return std::make_unique<Process>(
+        std::vector<std::string>{kBin + "/" + exe, "--case", c, "--output", r.out, "--endpoint",
+                                 r.endpoint},
+        r.out + "/" + exe + ".log");
+  };
+  r.coupler = start("coupler");
+  r.structure = start("structure_rigid");
+  r.fluid = start("hydrostatic_fluid");
+  return r;
+}
+
+void expect_success(CoupledRun& r) {
+  EXPECT_EQ(r.coupler->wait(60), 0) << r.coupler->log();
+  EXPECT_EQ(r.structure->wait(5), 0) << r.structure->log();
+  EXPECT_EQ(r.fluid->wait(5), 0) << r.fluid->log();
+}
+
+TEST(CoupledStandin, HeldCylinderReceivesArchimedesBuoyancy) {
+  CoupledRun r = launch("standin_held");
+  expect_success(r);
+  const auto s = mpsfem::testing::read_csv(r.out + "/structure_series.csv");
+  ASSERT_GT(s.at("fy").size(), 10u);
+  const double expected = kRho * kG * 0.5 * std::numbers::pi * kR * kR;  // half submerged
+  EXPECT_NEAR(s.at("fy").back(), expected, 0.01 * expected);
+  EXPECT_NEAR(s.at("fx").back(), 0.0, 1e-3 * expected);
+  const auto c = mpsfem::testing::read_csv(r.out + "/coupler_series.csv");
+  EXPECT_NEAR(c.at("fy_fluid").back(), expected, 0.01 * expected);
+  EXPECT_LT(c.at("mismatch").back(), 0.01);
+}
+
+TEST(CoupledStandin, FreeHalfDensityBodyRisesAtG) {
+  CoupledRun r = launch("standin_free");
+  expect_success(r);
+  const auto s = mpsfem::testing::read_csv(r.out + "/structure_series.csv");
+  const double t = s.at("t").back();
+  ASSERT_NEAR(t, 0.05, 1e-9);
+  const double rise = s.at("y").back() - s.at("y").front();
+  EXPECT_NEAR(rise, 0.5 * kG * t * t, 0.01 * 0.5 * kG * t * t);
+  EXPECT_NEAR(s.at("vy").back(), kG * t, 0.01 * kG * t);
+}
+
+TEST(CoupledStandin, KilledStructureStopsTheOthersWithinFiveSeconds) {
+  CoupledRun r = launch("standin_long");
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  r.structure->kill();
+  const auto killed = std::chrono::steady_clock::now();
+  EXPECT_NE(r.coupler->wait(5), 0);
+  EXPECT_NE(r.fluid->wait(5), 0);
+  const double took =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - killed).count();
+  EXPECT_LT(took, 5.0);
+  EXPECT_NE(r.coupler->log().find("structure"), std::string::npos) << r.coupler->log();
+}
+
+}  // namespace
