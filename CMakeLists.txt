@@ -34,6 +34,7 @@ add_subdirectory(proto)
 add_subdirectory(common)
 add_subdirectory(coupler)
 add_subdirectory(structure_rigid)
+add_subdirectory(fluid_mps)
 
 enable_testing()
 add_subdirectory(tests)

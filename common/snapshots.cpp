@@ -1,0 +1,114 @@
+#include "common/snapshots.hpp"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "common/error.hpp"
+
+namespace mpsfem {
+
+namespace {
+
+void write_dataset(hid_t where, const std::string& name, hid_t type, const void* data, hsize_t n) {
+  const hid_t space = H5Screate_simple(1, &n, nullptr);
+  const hid_t set =
+      H5Dcreate2(where, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
+  H5Dclose(set);
+  H5Sclose(space);
+}
+
+}  // namespace
+
+Snapshots::Snapshots(const std::string& h5_path, std::string topology, int nodes_per_cell)
+    : h5_path_(h5_path), topology_(std::move(topology)), nodes_per_cell_(nodes_per_cell) {
+  xdmf_path_ = std::filesystem::path(h5_path).replace_extension(".xdmf").string();
+  file_ = H5Fcreate(h5_path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (file_ < 0) throw UserError("cannot write " + h5_path);
+  H5Gclose(H5Gcreate2(file_, "snapshots", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+}
+
+Snapshots::~Snapshots() {
+  if (group_ >= 0) end();
+  H5Fclose(file_);
+}
+
+void Snapshots::set_connectivity(std::span<const int> cells) {
+  cells_ = cells.size() / nodes_per_cell_;
+  write_dataset(file_, "connectivity", H5T_NATIVE_INT, cells.data(), cells.size());
+}
+
+void Snapshots::begin(double time, std::size_t points) {
+  char name[32];
+  std::snprintf(name, sizeof name, "%06zu", entries_.size());
+  const std::string group = std::string("/snapshots/") + name;
+  group_ = H5Gcreate2(file_, group.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  const hid_t space = H5Screate(H5S_SCALAR);
+  const hid_t attr = H5Acreate2(group_, "time", H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(attr, H5T_NATIVE_DOUBLE, &time);
+  H5Aclose(attr);
+  H5Sclose(space);
+  entries_.push_back({time, group, points, {}});
+}
+
+void Snapshots::write(const std::string& name, std::span<const double> values) {
+  write_dataset(group_, name, H5T_NATIVE_DOUBLE, values.data(), values.size());
+  entries_.back().fields.emplace_back(name, false);
+}
+
+void Snapshots::write(const std::string& name, std::span<const int> values) {
+  write_dataset(group_, name, H5T_NATIVE_INT, values.data(), values.size());
+  entries_.back().fields.emplace_back(name, true);
+}
+
+void Snapshots::end() {
+  H5Gclose(group_);
+  group_ = -1;
+  H5Fflush(file_, H5F_SCOPE_GLOBAL);
+  write_xdmf();
+}
+
+void Snapshots::write_xdmf() const {
+  const std::string tmp = xdmf_path_ + ".tmp";
+  std::FILE* f = std::fopen(tmp.c_str(), "w");
+  if (!f) throw UserError("cannot write " + xdmf_path_);
+  const std::string h5 = std::filesystem::path(h5_path_).filename().string();
+  std::fprintf(f,
+               "<?xml version=\"1.0\"?>\n<Xdmf Version=\"3.0\">\n<Domain>\n"
+               "<Grid Name=\"series\" GridType=\"Collection\" CollectionType=\"Temporal\">\n");
+  for (const Entry& e : entries_) {
+    std::fprintf(f, "<Grid Name=\"%s\"><Time Value=\"%.10g\"/>\n", e.group.c_str(), e.time);
+    if (topology_ == "Polyvertex")
+      std::fprintf(f, "<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"%zu\"/>\n",
+                   e.points);
+    else
+      std::fprintf(
+          f,
+          "<Topology TopologyType=\"%s\" NumberOfElements=\"%zu\" NodesPerElement=\"%d\">"
+          "<DataItem Dimensions=\"%zu %d\" NumberType=\"Int\" Format=\"HDF\">%s:/connectivity"
+          "</DataItem></Topology>\n",
+          topology_.c_str(), cells_, nodes_per_cell_, cells_, nodes_per_cell_, h5.c_str());
+    std::fprintf(f, "<Geometry GeometryType=\"X_Y\">\n");
+    for (const char* axis : {"x", "y"})
+      std::fprintf(f,
+                   "<DataItem Dimensions=\"%zu\" NumberType=\"Float\" Precision=\"8\" "
+                   "Format=\"HDF\">%s:%s/%s</DataItem>\n",
+                   e.points, h5.c_str(), e.group.c_str(), axis);
+    std::fprintf(f, "</Geometry>\n");
+    for (const auto& [name, integer] : e.fields) {
+      if (name == "x" || name == "y") continue;
+      std::fprintf(
+          f,
+          "<Attribute Name=\"%s\" Center=\"Node\"><DataItem Dimensions=\"%zu\" NumberType=\"%s\" "
+          "Precision=\"%d\" Format=\"HDF\">%s:%s/%s</DataItem></Attribute>\n",
+          name.c_str(), e.points, integer ? "Int" : "Float", integer ? 4 : 8, h5.c_str(),
+          e.group.c_str(), name.c_str());
+    }
+    std::fprintf(f, "</Grid>\n");
+  }
+  std::fprintf(f, "</Grid>\n</Domain>\n</Xdmf>\n");
+  std::fclose(f);
+  std::filesystem::rename(tmp, xdmf_path_);
+}
+
+}  // namespace mpsfem

@@ -1,0 +1,47 @@
+#pragma once
+// Field snapshots in HDF5 (/snapshots/NNNNNN/<field>, attribute "time") with an XDMF file beside
+// it that ParaView opens as a time series. Points are a Polyvertex cloud (particles) or, when a
+// connectivity is given, cells of one type (FEM meshes). Each snapshot is flushed when closed.
+#include <hdf5.h>
+
+#include <span>
+#include <string>
+#include <vector>
+
+namespace mpsfem {
+
+class Snapshots {
+ public:
+  // topology: "Polyvertex", or an XDMF cell type ("Polyline" with nodes_per_cell 2,
+  // "Quadrilateral") whose connectivity is written once with set_connectivity().
+  Snapshots(const std::string& h5_path, std::string topology = "Polyvertex",
+            int nodes_per_cell = 1);
+  ~Snapshots();
+  Snapshots(const Snapshots&) = delete;
+  Snapshots& operator=(const Snapshots&) = delete;
+
+  void set_connectivity(std::span<const int> cells);
+  // Opens a snapshot of `points` points; the fields written next belong to it. x and y are the
+  // geometry; every other field becomes a node attribute.
+  void begin(double time, std::size_t points);
+  void write(const std::string& name, std::span<const double> values);
+  void write(const std::string& name, std::span<const int> values);
+  void end();
+
+ private:
+  void write_xdmf() const;
+
+  struct Entry {
+    double time;
+    std::string group;
+    std::size_t points;
+    std::vector<std::pair<std::string, bool>> fields;  // name, is_integer
+  };
+  std::string h5_path_, xdmf_path_, topology_;
+  int nodes_per_cell_;
+  std::size_t cells_ = 0;
+  hid_t file_ = -1, group_ = -1;
+  std::vector<Entry> entries_;
+};
+
+}  // namespace mpsfem

@@ -1,0 +1,114 @@
+// fluid_mps: the MPS fluid solver, standalone (scenes without a structure) or as the fluid
+// participant of the coupler.
+#include <omp.h>
+
+#include <cmath>
+#include <cstdio>
+#include <optional>
+
+#include "common/case_loader.hpp"
+#include "common/cli.hpp"
+#include "common/error.hpp"
+#include "coupler/adapter/participant.hpp"
+#include "fluid_mps/output.hpp"
+
+namespace {
+
+using namespace mpsfem;
+
+class Progress {
+ public:
+  void report(const mps::Solver& s, double dt, double end_time) {
+    const double wall = omp_get_wtime();
+    if (wall - last_ < 2.0) return;
+    last_ = wall;
+    std::fprintf(stderr, "fluid_mps: t = %.5f / %.3f s, step %lu, dt = %.3g s, PPE %d iterations\n",
+                 s.time(), end_time, s.steps(), dt, s.ppe_stats().iterations);
+  }
+
+ private:
+  double last_ = omp_get_wtime();
+};
+
+int fluid_main(int argc, char** argv) {
+  const CommandLine cl = parse_command_line(
+      argc, argv, {"fluid_mps", "Moving Particle Semi-implicit fluid solver", {}});
+  const config::Case cfg = load_case(cl.case_file);
+  if (!cfg.fluid().has_tank())
+    throw UserError(cl.case_file + ": fluid.tank missing (required by fluid_mps)");
+  if (cfg.fluid().threads() > 0) omp_set_num_threads(cfg.fluid().threads());
+  mps::Solver solver(cfg, mps::build_scene(cfg, cl.case_file));
+  mps::Output output(cfg, cl.output_dir);
+  const mps::Scene& scene = solver.scene();
+  std::fprintf(
+      stderr, "fluid_mps: %zu particles (%zu fluid, %zu body), n0 = %.4f, lambda/l0^2 = %.4f\n",
+      solver.particles().size(), solver.particles().size() - solver.particles().first_fluid,
+      solver.particles().body_count(), solver.model().n0_small,
+      solver.model().lambda / (solver.model().l0 * solver.model().l0));
+
+  std::optional<adapter::Participant> participant;
+  if (cfg.has_structure()) {
+    const config::Coupling& k = cfg.coupling();
+    participant.emplace(
+        wire::FLUID, "fluid_mps", cl.endpoint.empty() ? k.endpoint() : cl.endpoint,
+        transport::Timing{k.heartbeat_interval(), k.participant_timeout(), k.connect_timeout()});
+  }
+  const int snapshot_every = cfg.fluid().snapshot_every(),
+            series_every = cfg.fluid().series_every();
+  std::vector<double> pressure(scene.interface_count);
+  Progress progress;
+  try {
+    if (participant)
+      participant->initialize({mps::kDim,
+                               scene.interface_reference,
+                               scene.interface_normals,
+                               scene.interface_areas,
+                               {},
+                               cfg.fluid().l0()});
+    output.snapshot(solver);
+    while (true) {
+      double dt;
+      if (participant) {
+        const adapter::Decision d = participant->negotiate(solver.stable_dt());
+        if (d.stop) break;
+        const wire::InterfaceState& state = participant->read_state();
+        solver.set_body_motion(std::span(state.displacement().data(), state.displacement_size()),
+                               std::span(state.velocity().data(), state.velocity_size()));
+        dt = d.dt;
+      } else {
+        const double left = cfg.end_time() - solver.time();
+        if (left <= 1e-9 * cfg.end_time()) break;
+        dt = std::min(solver.stable_dt(), left);
+      }
+      solver.step(dt);
+      if (participant) {
+        solver.interface_pressure(pressure);
+        const auto f = solver.body_force();
+        participant->write_load(pressure, f);
+        participant->advance(dt);
+      }
+      if (solver.steps() % series_every == 0) output.record(solver, dt);
+      if (solver.steps() % snapshot_every == 0) output.snapshot(solver);
+      progress.report(solver, dt, cfg.end_time());
+    }
+    if (solver.steps() % snapshot_every != 0) output.snapshot(solver);
+    if (participant) participant->finalize();
+  } catch (const std::exception& e) {
+    if (participant) participant->fail(e.what());
+    if (solver.steps() > 0) {
+      solver.restore_last_good();
+      output.snapshot(solver);
+    }
+    output.flush();
+    throw;
+  }
+  std::fprintf(stderr, "fluid_mps: finished at t = %g s after %lu steps\n", solver.time(),
+               solver.steps());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return run_main("fluid_mps", fluid_main, argc, argv);
+}

@@ -1,0 +1,84 @@
+#include "fluid_mps/neighbors.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mpsfem::mps {
+
+void NeighborList::configure(double radius, const std::array<double, kDim>& lower,
+                             const std::array<double, kDim>& upper) {
+  radius_ = radius;
+  radius2_ = radius * radius;
+  origin_ = {lower[0] - radius, lower[1] - radius};
+  nx_ = static_cast<int>(std::ceil((upper[0] - lower[0]) / radius)) + 3;
+  ny_ = static_cast<int>(std::ceil((upper[1] - lower[1]) / radius)) + 3;
+}
+
+int NeighborList::cell_of(double x, double y) const {
+  const int cx = std::clamp(static_cast<int>((x - origin_[0]) / radius_), 0, nx_ - 1);
+  const int cy = std::clamp(static_cast<int>((y - origin_[1]) / radius_), 0, ny_ - 1);
+  return cy * nx_ + cx;
+}
+
+void NeighborList::build(const Particles& ps) {
+  const std::size_t n = ps.size();
+  const double* x = ps.r[0].data();
+  const double* y = ps.r[1].data();
+  // Counting sort of particles into cells.
+  cell_start_.assign(static_cast<std::size_t>(nx_) * ny_ + 1, 0);
+  particle_cell_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    particle_cell_[i] = cell_of(x[i], y[i]);
+    ++cell_start_[particle_cell_[i] + 1];
+  }
+  for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
+  cell_particles_.resize(n);
+  count_.assign(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i)
+    cell_particles_[count_[particle_cell_[i]]++] = static_cast<std::int32_t>(i);
+
+  // Two passes over the 3x3 cell blocks: count, then fill the contiguous list.
+  offset_.resize(n + 1);
+  count_.resize(n);
+  auto visit = [&](std::size_t i, auto&& emit) {
+    const int c = particle_cell_[i], cx = c % nx_, cy = c / nx_;
+    for (int jy = std::max(cy - 1, 0); jy <= std::min(cy + 1, ny_ - 1); ++jy)
+      for (int jx = std::max(cx - 1, 0); jx <= std::min(cx + 1, nx_ - 1); ++jx) {
+        const int cell = jy * nx_ + jx;
+        for (int k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
+          const std::int32_t j = cell_particles_[k];
+          if (j == static_cast<std::int32_t>(i)) continue;
+          const double dx = x[j] - x[i], dy = y[j] - y[i];
+          if (dx * dx + dy * dy < radius2_) emit(j);
+        }
+      }
+  };
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    int c = 0;
+    visit(i, [&](std::int32_t) { ++c; });
+    count_[i] = c;
+  }
+  offset_[0] = 0;
+  for (std::size_t i = 0; i < n; ++i) offset_[i + 1] = offset_[i] + count_[i];
+  if (index_.size() < static_cast<std::size_t>(offset_[n]))
+    index_.resize(offset_[n] + offset_[n] / 8);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    std::int32_t* out = index_.data() + offset_[i];
+    visit(i, [&](std::int32_t j) { *out++ = j; });
+  }
+}
+
+void NeighborList::cell_order(const Particles& ps, std::size_t first, std::size_t last,
+                              std::vector<std::int32_t>& order) {
+  order.resize(last - first);
+  for (std::size_t i = first; i < last; ++i) order[i - first] = static_cast<std::int32_t>(i);
+  particle_cell_.resize(ps.size());
+  for (std::size_t i = first; i < last; ++i) particle_cell_[i] = cell_of(ps.r[0][i], ps.r[1][i]);
+  std::stable_sort(order.begin(), order.end(), [&](std::int32_t a, std::int32_t b) {
+    return particle_cell_[a] < particle_cell_[b];
+  });
+}
+
+}  // namespace mpsfem::mps

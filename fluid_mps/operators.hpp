@@ -1,0 +1,81 @@
+#pragma once
+// The particle interaction models of Section 2.1.3 at one particle i, over the step's neighbour
+// list; each operator has its own radius re and filters the list on distance.
+#include <array>
+#include <cmath>
+
+#include "common/kernel.hpp"
+#include "fluid_mps/neighbors.hpp"
+
+namespace mpsfem::mps {
+
+using Vec = std::array<double, kDim>;
+
+// Calls visit(j, dx, r, w) for each neighbour j of i with r < re; dx = r_j - r_i, w = W(r).
+template <class Visit>
+inline void for_each_within(const Particles& ps, const NeighborList& nl, std::size_t i, double re,
+                            Visit&& visit) {
+  for (const std::int32_t* jp = nl.begin(i); jp != nl.end(i); ++jp) {
+    Vec dx;
+    double r2 = 0.0;
+    for (int d = 0; d < kDim; ++d) {
+      dx[d] = ps.r[d][*jp] - ps.r[d][i];
+      r2 += dx[d] * dx[d];
+    }
+    if (r2 >= re * re) continue;
+    const double r = std::sqrt(r2);
+    visit(*jp, dx, r, kernel_weight(r, re));
+  }
+}
+
+// Eq. 9, and the asymmetry vector of Eq. 11 (same radius).
+inline double number_density(const Particles& ps, const NeighborList& nl, std::size_t i, double re,
+                             double n0, Vec& asymmetry) {
+  double n = 0.0;
+  asymmetry = {};
+  for_each_within(ps, nl, i, re, [&](std::int32_t, const Vec& dx, double r, double w) {
+    n += w;
+    for (int d = 0; d < kDim; ++d) asymmetry[d] += dx[d] / r * w;
+  });
+  for (int d = 0; d < kDim; ++d) asymmetry[d] *= kDim / n0;
+  return n;
+}
+
+// Eq. 4: D/n0 sum (f_j + f_i) r_ij / r^2 W. With base_sign = -1 and base = min f of the support
+// it is Koshizuka & Oka's form D/n0 sum (f_j - f_min) r_ij / r^2 W instead.
+template <class Field>
+inline Vec gradient(const Particles& ps, const NeighborList& nl, std::size_t i, double re,
+                    double n0, Field&& f, double base, double base_sign) {
+  Vec g{};
+  for_each_within(ps, nl, i, re, [&](std::int32_t j, const Vec& dx, double r, double w) {
+    const double s = (f(j) + base_sign * base) / (r * r) * w;
+    for (int d = 0; d < kDim; ++d) g[d] += s * dx[d];
+  });
+  for (int d = 0; d < kDim; ++d) g[d] *= kDim / n0;
+  return g;
+}
+
+// Eq. 5 for the velocity field.
+inline double velocity_divergence(const Particles& ps, const NeighborList& nl, std::size_t i,
+                                  double re, double n0) {
+  double div = 0.0;
+  for_each_within(ps, nl, i, re, [&](std::int32_t j, const Vec& dx, double r, double w) {
+    double du_dx = 0.0;
+    for (int d = 0; d < kDim; ++d) du_dx += (ps.u[d][j] - ps.u[d][i]) * dx[d];
+    div += du_dx / (r * r) * w;
+  });
+  return kDim / n0 * div;
+}
+
+// Eq. 6: 2D / (n0 lambda) sum (f_j - f_i) W.
+template <class Field>
+inline double laplacian(const Particles& ps, const NeighborList& nl, std::size_t i, double re,
+                        double n0, double lambda, Field&& f) {
+  double s = 0.0;
+  const double fi = f(static_cast<std::int32_t>(i));
+  for_each_within(ps, nl, i, re,
+                  [&](std::int32_t j, const Vec&, double, double w) { s += (f(j) - fi) * w; });
+  return 2.0 * kDim / (n0 * lambda) * s;
+}
+
+}  // namespace mpsfem::mps

@@ -1,0 +1,55 @@
+#include "fluid_mps/output.hpp"
+
+namespace mpsfem::mps {
+
+Output::Output(const config::Case& cfg, const std::string& dir)
+    : cfg_(cfg), snapshots_(dir + "/fluid.h5") {
+  std::vector<std::string> columns = {"t", "dt", "ppe_iterations", "ppe_residual", "u_max"};
+  for (const config::Probe& p : cfg.fluid().probes()) columns.push_back("p_" + p.name());
+  if (cfg.fluid().track_front()) columns.push_back("front_x");
+  if (cfg.has_body()) {
+    columns.push_back("fx_" + cfg.body().name());
+    columns.push_back("fy_" + cfg.body().name());
+  }
+  series_ =
+      std::make_unique<TimeSeries>(dir + "/fluid_series.csv", dir + "/fluid_series.h5", columns);
+  row_.resize(columns.size());
+}
+
+void Output::record(const Solver& s, double dt) {
+  std::size_t c = 0;
+  row_[c++] = s.time();
+  row_[c++] = dt;
+  row_[c++] = s.ppe_stats().iterations;
+  row_[c++] = s.ppe_stats().residual;
+  row_[c++] = s.max_speed();
+  for (const config::Probe& p : cfg_.fluid().probes())
+    row_[c++] = s.probe_pressure(p.point().x(), p.point().y());
+  if (cfg_.fluid().track_front()) row_[c++] = s.front_x();
+  if (cfg_.has_body()) {
+    const auto f = s.body_force();
+    row_[c++] = f[0];
+    row_[c++] = f[1];
+  }
+  series_->append(row_);
+}
+
+void Output::snapshot(const Solver& s) {
+  const Particles& ps = s.particles();
+  const std::size_t n = ps.size();
+  snapshots_.begin(s.time(), n);
+  snapshots_.write("x", ps.r[0]);
+  snapshots_.write("y", ps.r[1]);
+  snapshots_.write("u", ps.u[0]);
+  snapshots_.write("v", ps.u[1]);
+  snapshots_.write("p", ps.p);
+  snapshots_.write("n", ps.n);
+  ints_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) ints_[i] = static_cast<int>(ps.kind[i]);
+  snapshots_.write("kind", ints_);
+  for (std::size_t i = 0; i < n; ++i) ints_[i] = ps.surface[i];
+  snapshots_.write("surface", ints_);
+  snapshots_.end();
+}
+
+}  // namespace mpsfem::mps

@@ -1,0 +1,44 @@
+#pragma once
+// Structure-of-arrays particle storage. Index ranges: [0, first_body) tank walls and their
+// ghosts, [first_body, first_fluid) body particles (their order is the coupling interface's),
+// [first_fluid, size) fluid particles, which are kept in cell order for memory locality.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace mpsfem::mps {
+
+inline constexpr int kDim = 2;
+
+enum class Kind : std::uint8_t {
+  Fluid = 0,
+  Wall = 1,   // one layer on a solid surface; takes part in the PPE (Section 2.1.6)
+  Ghost = 2,  // two layers behind the wall: complete the support; pressure by interpolation
+};
+
+struct Particles {
+  std::array<std::vector<double>, kDim> r, u;  // position, velocity
+  std::vector<double> p;                       // pressure
+  std::vector<double> n;                       // particle number density (Eq. 9)
+  std::vector<Kind> kind;
+  std::vector<std::uint8_t> surface;  // free-surface flag (Eqs. 10-11)
+  std::vector<std::int32_t> parent;   // ghosts of a body: the wall particle they follow
+  std::size_t first_body = 0, first_fluid = 0;
+
+  std::size_t size() const { return p.size(); }
+  std::size_t body_count() const { return first_fluid - first_body; }
+
+  void add(Kind k, const std::array<double, kDim>& position, std::int32_t parent_index = -1) {
+    for (int d = 0; d < kDim; ++d) {
+      r[d].push_back(position[d]);
+      u[d].push_back(0.0);
+    }
+    p.push_back(0.0);
+    n.push_back(0.0);
+    kind.push_back(k);
+    surface.push_back(0);
+    parent.push_back(parent_index);
+  }
+};
+
+}  // namespace mpsfem::mps

@@ -1,0 +1,144 @@
+#include "fluid_mps/pressure_solver.hpp"
+
+#include <omp.h>
+
+#include <cmath>
+
+namespace mpsfem::mps {
+
+namespace {
+
+// Partial sums per thread added in thread order: the same thread count gives the same bits.
+double dot(const std::vector<double>& a, const std::vector<double>& b) {
+  constexpr int kMaxThreads = 256;
+  double partial[kMaxThreads] = {};
+  const std::size_t n = a.size();
+#pragma omp parallel
+  {
+    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+    const std::size_t lo = n * t / nt, hi = n * (t + 1) / nt;
+    double s = 0.0;
+    for (std::size_t i = lo; i < hi; ++i) s += a[i] * b[i];
+    if (t < kMaxThreads) partial[t] = s;
+  }
+  double s = 0.0;
+  for (double v : partial) s += v;
+  return s;
+}
+
+void multiply(const CsrMatrix& a, const std::vector<double>& x, std::vector<double>& y) {
+  const std::size_t n = a.rows();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    double s = 0.0;
+    for (std::int64_t k = a.row[i]; k < a.row[i + 1]; ++k) s += a.val[k] * x[a.col[k]];
+    y[i] = s;
+  }
+}
+
+}  // namespace
+
+void PressureSolver::factorize(const CsrMatrix& a) {
+  const std::size_t n = a.rows();
+  inverse_diagonal_.resize(n);
+  diagonal_.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::int64_t k = a.row[i]; k < a.row[i + 1]; ++k)
+      if (a.col[k] == static_cast<std::int32_t>(i)) {
+        diagonal_[i] = k;
+        inverse_diagonal_[i] = 1.0 / a.val[k];
+      }
+  if (kind_ == config::Fluid::JACOBI) return;
+  lu_ = a;
+  position_.assign(n, -1);
+  // ILU(0), IKJ order; for a symmetric matrix this is IC(0) with U = D L^T.
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::int64_t begin = lu_.row[i], end = lu_.row[i + 1];
+    for (std::int64_t k = begin; k < end; ++k)
+      position_[lu_.col[k]] = static_cast<std::int32_t>(k - begin);
+    for (std::int64_t k = begin; k < diagonal_[i]; ++k) {
+      const std::int32_t c = lu_.col[k];
+      lu_.val[k] /= lu_.val[diagonal_[c]];
+      for (std::int64_t m = diagonal_[c] + 1; m < lu_.row[c + 1]; ++m) {
+        const std::int32_t pos = position_[lu_.col[m]];
+        if (pos >= 0) lu_.val[begin + pos] -= lu_.val[k] * lu_.val[m];
+      }
+    }
+    // A breakdown (non-positive pivot) falls back to the original diagonal for this row.
+    if (!(lu_.val[diagonal_[i]] > 0.0)) lu_.val[diagonal_[i]] = a.val[diagonal_[i]];
+    for (std::int64_t k = begin; k < end; ++k) position_[lu_.col[k]] = -1;
+  }
+}
+
+void PressureSolver::precondition(const std::vector<double>& r, std::vector<double>& z) const {
+  const std::size_t n = r.size();
+  if (kind_ == config::Fluid::JACOBI) {
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) z[i] = r[i] * inverse_diagonal_[i];
+    return;
+  }
+  for (std::size_t i = 0; i < n; ++i) {  // L y = r, unit diagonal
+    double s = r[i];
+    for (std::int64_t k = lu_.row[i]; k < diagonal_[i]; ++k) s -= lu_.val[k] * z[lu_.col[k]];
+    z[i] = s;
+  }
+  for (std::size_t i = n; i-- > 0;) {  // U z = y
+    double s = z[i];
+    for (std::int64_t k = diagonal_[i] + 1; k < lu_.row[i + 1]; ++k)
+      s -= lu_.val[k] * z[lu_.col[k]];
+    z[i] = s / lu_.val[diagonal_[i]];
+  }
+}
+
+SolveStats PressureSolver::solve(const CsrMatrix& a, const std::vector<double>& b,
+                                 std::vector<double>& x, double tolerance, int max_iterations) {
+  const std::size_t n = a.rows();
+  SolveStats stats;
+  if (n == 0) {
+    stats.converged = true;
+    return stats;
+  }
+  factorize(a);
+  r_.resize(n);
+  z_.resize(n);
+  p_.resize(n);
+  q_.resize(n);
+  multiply(a, x, q_);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) r_[i] = b[i] - q_[i];
+  const double b_norm = std::sqrt(dot(b, b));
+  const double scale = b_norm > 0.0 ? b_norm : 1.0;
+  stats.residual = std::sqrt(dot(r_, r_)) / scale;
+  if (stats.residual <= tolerance) {
+    stats.converged = true;
+    return stats;
+  }
+  precondition(r_, z_);
+  p_ = z_;
+  double rz = dot(r_, z_);
+  for (int it = 1; it <= max_iterations; ++it) {
+    multiply(a, p_, q_);
+    const double alpha = rz / dot(p_, q_);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      x[i] += alpha * p_[i];
+      r_[i] -= alpha * q_[i];
+    }
+    stats.iterations = it;
+    stats.residual = std::sqrt(dot(r_, r_)) / scale;
+    if (!std::isfinite(stats.residual)) break;
+    if (stats.residual <= tolerance) {
+      stats.converged = true;
+      break;
+    }
+    precondition(r_, z_);
+    const double rz_new = dot(r_, z_);
+    const double beta = rz_new / rz;
+    rz = rz_new;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) p_[i] = z_[i] + beta * p_[i];
+  }
+  return stats;
+}
+
+}  // namespace mpsfem::mps

@@ -1,0 +1,420 @@
+#include "fluid_mps/solver.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "common/error.hpp"
+#include "common/kernel.hpp"
+#include "fluid_mps/operators.hpp"
+
+namespace mpsfem::mps {
+
+namespace {
+
+double now() {
+  return omp_get_wtime();
+}
+
+bool is_boundary(Kind k) {
+  return k != Kind::Fluid;
+}
+
+}  // namespace
+
+Solver::Solver(const config::Case& cfg, Scene scene)
+    : cfg_(cfg),
+      scene_(std::move(scene)),
+      ps_(scene_.particles),
+      model_(lattice_model(cfg.fluid())),
+      pressure_solver_(cfg.fluid().ppe_preconditioner()),
+      gravity_{cfg.gravity().x(), cfg.gravity().y()} {
+  double height = 0.0;
+  for (const config::Rectangle& w : cfg.fluid().water())
+    height = std::max(height, w.upper().y() - cfg.fluid().tank().lower().y());
+  reference_speed_ = std::sqrt(2.0 * std::hypot(gravity_[0], gravity_[1]) * height);
+  neighbors_.configure(model_.re_lap, scene_.lower, scene_.upper);
+  for (auto& s : scratch_) s.resize(ps_.size());
+  row_of_.resize(ps_.size());
+  for (std::size_t i = ps_.first_body; i < ps_.first_fluid; ++i)
+    for (int d = 0; d < kDim; ++d) {
+      body_reference_.push_back(ps_.r[d][i]);
+      ps_.u[d][i] = d == 0 ? cfg.body().initial_velocity().x() : cfg.body().initial_velocity().y();
+    }
+}
+
+double Solver::max_speed() const {
+  double u2 = 0.0;
+  const std::size_t n = ps_.size();
+#pragma omp parallel for reduction(max : u2) schedule(static)
+  for (std::size_t i = ps_.first_body; i < n; ++i) {
+    double s = 0.0;
+    for (int d = 0; d < kDim; ++d) s += ps_.u[d][i] * ps_.u[d][i];
+    u2 = std::max(u2, s);
+  }
+  return std::sqrt(u2);
+}
+
+double Solver::stable_dt() const {
+  const double c = cfg_.fluid().cfl(), l0 = model_.l0;
+  // Eq. 20, with u_max no lower than the free-fall speed over the water's height: a still scene
+  // (u = 0) must not take steps that the coming motion cannot.
+  const double speed = max_speed();
+  const double dt = c * l0 / std::max(speed, reference_speed_);
+  const double fixed = cfg_.fluid().fixed_dt();
+  if (fixed > 0.0) {
+    if (fixed > dt) {
+      std::ostringstream os;
+      os << "fluid.fixed_dt = " << fixed << " exceeds the CFL limit " << dt
+         << " of Eq. 20 (C = " << c << ", u_max = " << speed << " m/s) at t = " << time_;
+      throw UserError(os.str());
+    }
+    return fixed;
+  }
+  return dt;
+}
+
+void Solver::set_body_motion(std::span<const double> displacement,
+                             std::span<const double> velocity) {
+  // Wall particles take their own value; ghosts the value of the wall particle they follow.
+  for (std::size_t i = ps_.first_body; i < ps_.first_fluid; ++i) {
+    const std::size_t b = i - ps_.first_body;
+    const std::size_t k = ps_.kind[i] == Kind::Wall ? b : ps_.parent[i] - ps_.first_body;
+    for (int d = 0; d < kDim; ++d) {
+      ps_.r[d][i] = body_reference_[b * kDim + d] + displacement[k * kDim + d];
+      ps_.u[d][i] = velocity[k * kDim + d];
+    }
+  }
+}
+
+void Solver::explicit_step(double dt) {
+  const double nu = cfg_.fluid().kinematic_viscosity();
+  const std::size_t n = ps_.size();
+  // Viscous term by Eq. 6 on the neighbour lists of the previous step (skipped when nu = 0).
+  if (nu > 0.0 && neighbors_built_) {
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = ps_.first_fluid; i < n; ++i)
+      for (int d = 0; d < kDim; ++d)
+        scratch_[d][i] = nu * laplacian(ps_, neighbors_, i, model_.re_lap, model_.n0_lap,
+                                        model_.lambda, [&](std::int32_t j) { return ps_.u[d][j]; });
+  } else {
+    for (auto& s : scratch_) std::fill(s.begin() + ps_.first_fluid, s.end(), 0.0);
+  }
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = ps_.first_fluid; i < n; ++i)
+    for (int d = 0; d < kDim; ++d) {
+      ps_.u[d][i] += dt * (scratch_[d][i] + gravity_[d]);
+      ps_.r[d][i] += dt * ps_.u[d][i];
+    }
+  // The body moves with the velocity the structure prescribed for this step.
+  for (std::size_t i = ps_.first_body; i < ps_.first_fluid; ++i)
+    for (int d = 0; d < kDim; ++d) ps_.r[d][i] += dt * ps_.u[d][i];
+}
+
+void Solver::collide(double dt) {
+  const double reach = cfg_.fluid().collision_distance() * model_.l0, reach2 = reach * reach;
+  const double e = cfg_.fluid().collision_restitution();
+  const std::size_t n = ps_.size();
+  // Pairs closer than `reach` and approaching lose their approach velocity (partly, e):
+  // fluid pairs share the impulse, a boundary particle takes none of it.
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = ps_.first_fluid; i < n; ++i) {
+    double du[kDim] = {};
+    for (const std::int32_t* jp = neighbors_.begin(i); jp != neighbors_.end(i); ++jp) {
+      const std::int32_t j = *jp;
+      double dx[kDim], r2 = 0.0, vn = 0.0;
+      for (int d = 0; d < kDim; ++d) {
+        dx[d] = ps_.r[d][j] - ps_.r[d][i];
+        r2 += dx[d] * dx[d];
+      }
+      if (r2 >= reach2 || r2 == 0.0) continue;
+      for (int d = 0; d < kDim; ++d) vn += (ps_.u[d][i] - ps_.u[d][j]) * dx[d];
+      if (vn <= 0.0) continue;  // separating
+      const double share = is_boundary(ps_.kind[j]) ? 1.0 : 0.5;
+      for (int d = 0; d < kDim; ++d) du[d] -= share * (1.0 + e) * vn / r2 * dx[d];
+    }
+    for (int d = 0; d < kDim; ++d) scratch_[d][i] = du[d];
+  }
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = ps_.first_fluid; i < n; ++i)
+    for (int d = 0; d < kDim; ++d) {
+      ps_.u[d][i] += scratch_[d][i];
+      ps_.r[d][i] += dt * scratch_[d][i];
+    }
+}
+
+void Solver::number_density_and_surface() {
+  const config::Fluid& f = cfg_.fluid();
+  const std::size_t n = ps_.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    Vec asymmetry;
+    ps_.n[i] = number_density(ps_, neighbors_, i, model_.re_small, model_.n0_small, asymmetry);
+    if (ps_.kind[i] == Kind::Ghost) continue;
+    const double ratio = ps_.n[i] / model_.n0_small;
+    bool surface = ratio < f.surface_density();  // Eq. 10
+    if (!surface && ratio <= f.interior_density()) {
+      double f2 = 0.0;
+      for (int d = 0; d < kDim; ++d) f2 += asymmetry[d] * asymmetry[d];
+      surface = std::sqrt(f2) > f.surface_asymmetry() * model_.f0;  // Eq. 11
+    }
+    ps_.surface[i] = surface;
+  }
+}
+
+void Solver::assemble_ppe(double dt) {
+  const config::Fluid& f = cfg_.fluid();
+  const std::size_t n = ps_.size();
+  std::int32_t rows = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool unknown = ps_.kind[i] != Kind::Ghost && !ps_.surface[i];
+    row_of_[i] = unknown ? rows++ : -1;
+  }
+  particle_of_row_.resize(rows);
+  for (std::size_t i = 0; i < n; ++i)
+    if (row_of_[i] >= 0) particle_of_row_[row_of_[i]] = static_cast<std::int32_t>(i);
+  ppe_.row.resize(rows + 1);
+  rhs_.resize(rows);
+  unknowns_.resize(rows);
+  // Row sizes first: the diagonal plus every unknown neighbour within the Laplacian radius.
+#pragma omp parallel for schedule(static)
+  for (std::int32_t row = 0; row < rows; ++row) {
+    std::int64_t count = 1;
+    for_each_within(ps_, neighbors_, particle_of_row_[row], model_.re_lap,
+                    [&](std::int32_t j, const Vec&, double, double) { count += row_of_[j] >= 0; });
+    ppe_.row[row + 1] = count;
+  }
+  ppe_.row[0] = 0;
+  for (std::int32_t row = 0; row < rows; ++row) ppe_.row[row + 1] += ppe_.row[row];
+  ppe_.col.resize(ppe_.row[rows]);
+  ppe_.val.resize(ppe_.row[rows]);
+
+  // Eq. 6 (negated, so that the matrix is positive definite) and the mixed source of Eq. 8.
+  const double lap_coef = 2.0 * kDim / (model_.n0_lap * model_.lambda);
+  const double rho = f.density(), gamma = f.gamma();
+#pragma omp parallel for schedule(static)
+  for (std::int32_t row = 0; row < rows; ++row) {
+    const std::size_t i = particle_of_row_[row];
+    std::int64_t k = ppe_.row[row];
+    double diag = 0.0;
+    // Eq. 6 coefficients; ghosts are not in the PPE (their pressure is interpolated afterwards).
+    for_each_within(ps_, neighbors_, i, model_.re_lap,
+                    [&](std::int32_t j, const Vec&, double, double w) {
+                      if (ps_.kind[j] == Kind::Ghost) return;
+                      const double a = lap_coef * w;
+                      diag += a;
+                      if (row_of_[j] >= 0) {
+                        ppe_.col[k] = row_of_[j];
+                        ppe_.val[k++] = -a;
+                      }
+                    });
+    ppe_.col[k] = row;
+    ppe_.val[k] = diag;
+    // Sort the row by column (insertion sort: rows are short and nearly sorted).
+    const std::int64_t begin = ppe_.row[row], end = ppe_.row[row + 1];
+    for (std::int64_t a = begin + 1; a < end; ++a) {
+      const std::int32_t c = ppe_.col[a];
+      const double v = ppe_.val[a];
+      std::int64_t b = a;
+      for (; b > begin && ppe_.col[b - 1] > c; --b) {
+        ppe_.col[b] = ppe_.col[b - 1];
+        ppe_.val[b] = ppe_.val[b - 1];
+      }
+      ppe_.col[b] = c;
+      ppe_.val[b] = v;
+    }
+    const double div = velocity_divergence(ps_, neighbors_, i, model_.re_small, model_.n0_small);
+    const double source = (1.0 - gamma) * rho / dt * div -
+                          gamma * rho / (dt * dt) * (ps_.n[i] - model_.n0_small) / model_.n0_small;
+    rhs_[row] = -source;
+    unknowns_[row] = ps_.p[i];  // warm start
+  }
+}
+
+void Solver::solve_ppe() {
+  const config::Fluid& f = cfg_.fluid();
+  stats_ = pressure_solver_.solve(ppe_, rhs_, unknowns_, f.ppe_tolerance(), f.ppe_max_iterations());
+  if (!stats_.converged) {
+    std::ostringstream os;
+    os << "pressure Poisson equation did not converge at step " << steps_ << ", t = " << time_
+       << ": residual " << stats_.residual << " after " << stats_.iterations
+       << " iterations (fluid.ppe_max_iterations = " << f.ppe_max_iterations() << ")";
+    throw UserError(os.str());
+  }
+  const std::size_t n = ps_.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    if (ps_.kind[i] != Kind::Ghost) ps_.p[i] = row_of_[i] >= 0 ? unknowns_[row_of_[i]] : 0.0;
+}
+
+void Solver::ghost_pressure() {
+  const double rho = cfg_.fluid().density();
+  const std::size_t n = ps_.size();
+  // Kernel average of the wall and fluid pressures around, carried to the ghost's depth by the
+  // hydrostatic gradient rho g.
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (ps_.kind[i] != Kind::Ghost) continue;
+    double sum = 0.0, wsum = 0.0;
+    for (const std::int32_t* jp = neighbors_.begin(i); jp != neighbors_.end(i); ++jp) {
+      const std::int32_t j = *jp;
+      if (ps_.kind[j] == Kind::Ghost) continue;
+      double dx[kDim], r2 = 0.0, hydro = 0.0;
+      for (int d = 0; d < kDim; ++d) {
+        dx[d] = ps_.r[d][i] - ps_.r[d][j];
+        r2 += dx[d] * dx[d];
+        hydro += rho * gravity_[d] * dx[d];
+      }
+      const double w = kernel_weight(std::sqrt(r2), model_.re_small);
+      sum += w * (std::max(ps_.p[j], 0.0) + hydro);
+      wsum += w;
+    }
+    ps_.p[i] = wsum > 0.0 ? std::max(sum / wsum, 0.0) : 0.0;
+  }
+}
+
+void Solver::correct(double dt) {
+  const double rho = cfg_.fluid().density();
+  const std::size_t n = ps_.size();
+  // Eq. 4 with the pair sum p_i + p_j, or with p_j - min(p) of the support; negative pressures
+  // are clipped so that the gradient never pulls particles together (tensile instability).
+  const bool pair_sum = cfg_.fluid().gradient_form() == config::Fluid::PAIR_SUM;
+  auto clipped = [&](std::int32_t j) { return std::max(ps_.p[j], 0.0); };
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = ps_.first_fluid; i < n; ++i) {
+    double base = clipped(static_cast<std::int32_t>(i));
+    if (!pair_sum)
+      for_each_within(
+          ps_, neighbors_, i, model_.re_small,
+          [&](std::int32_t j, const Vec&, double, double) { base = std::min(base, clipped(j)); });
+    const Vec g = gradient(ps_, neighbors_, i, model_.re_small, model_.n0_small, clipped, base,
+                           pair_sum ? 1.0 : -1.0);
+    for (int d = 0; d < kDim; ++d) scratch_[d][i] = g[d];
+  }
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = ps_.first_fluid; i < n; ++i)
+    for (int d = 0; d < kDim; ++d) {
+      const double du = -dt / rho * scratch_[d][i];
+      ps_.u[d][i] += du;
+      ps_.r[d][i] += dt * du;
+    }
+}
+
+void Solver::reorder_fluid() {
+  neighbors_.cell_order(ps_, ps_.first_fluid, ps_.size(), order_);
+  const std::size_t first = ps_.first_fluid, count = order_.size();
+  reorder_buffer_.resize(count);
+  auto permute = [&](auto& v) {
+    for (std::size_t k = 0; k < count; ++k) reorder_buffer_[k] = static_cast<double>(v[order_[k]]);
+    for (std::size_t k = 0; k < count; ++k)
+      v[first + k] = static_cast<std::remove_reference_t<decltype(v[0])>>(reorder_buffer_[k]);
+  };
+  for (int d = 0; d < kDim; ++d) {
+    permute(ps_.r[d]);
+    permute(ps_.u[d]);
+  }
+  permute(ps_.p);
+  permute(ps_.n);
+  // kind, surface and parent are uniform over the fluid range, or recomputed each step.
+}
+
+void Solver::check_health() const {
+  const double limit = cfg_.fluid().max_velocity();
+  const auto& t = cfg_.fluid().tank();
+  for (std::size_t i = ps_.first_fluid; i < ps_.size(); ++i) {
+    const double x = ps_.r[0][i], y = ps_.r[1][i], speed = std::hypot(ps_.u[0][i], ps_.u[1][i]);
+    std::string what;
+    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(speed) || !std::isfinite(ps_.p[i]))
+      what = "a non-finite value";
+    else if (limit > 0.0 && speed > limit)
+      what = "speed " + std::to_string(speed) + " m/s above fluid.max_velocity";
+    else if (x < t.lower().x() - model_.l0 || x > t.upper().x() + model_.l0 ||
+             y < t.lower().y() - model_.l0)
+      what = "left the tank";
+    if (what.empty()) continue;
+    std::ostringstream os;
+    os << "fluid particle " << i << " at (" << x << ", " << y << "): " << what << " at step "
+       << steps_ << ", t = " << time_;
+    throw UserError(os.str());
+  }
+}
+
+void Solver::restore_last_good() {
+  const std::size_t n = ps_.size();
+  for (int d = 0; d < kDim; ++d) {
+    std::copy_n(backup_.begin() + (2 * d) * n, n, ps_.r[d].begin());
+    std::copy_n(backup_.begin() + (2 * d + 1) * n, n, ps_.u[d].begin());
+  }
+  std::copy_n(backup_.begin() + 2 * kDim * n, n, ps_.p.begin());
+  time_ = backup_time_;
+}
+
+void Solver::step(double dt) {
+  double t0 = now();
+  const std::size_t n = ps_.size();
+  backup_.resize((2 * kDim + 1) * n);
+  for (int d = 0; d < kDim; ++d) {
+    std::copy(ps_.r[d].begin(), ps_.r[d].end(), backup_.begin() + (2 * d) * n);
+    std::copy(ps_.u[d].begin(), ps_.u[d].end(), backup_.begin() + (2 * d + 1) * n);
+  }
+  std::copy(ps_.p.begin(), ps_.p.end(), backup_.begin() + 2 * kDim * n);
+  backup_time_ = time_;
+  explicit_step(dt);
+  if (steps_ % cfg_.fluid().reorder_every() == 0) reorder_fluid();
+  double t1 = now();
+  neighbors_.build(ps_);
+  neighbors_built_ = true;
+  double t2 = now();
+  collide(dt);
+  number_density_and_surface();
+  double t3 = now();
+  assemble_ppe(dt);
+  double t4 = now();
+  solve_ppe();
+  double t5 = now();
+  ghost_pressure();
+  correct(dt);
+  time_ += dt;
+  ++steps_;
+  check_health();
+  double t6 = now();
+  times_ = {t2 - t1, t4 - t3, t5 - t4, (t1 - t0) + (t3 - t2) + (t6 - t5)};
+}
+
+void Solver::interface_pressure(std::span<double> out) const {
+  for (std::size_t k = 0; k < scene_.interface_count; ++k) out[k] = ps_.p[ps_.first_body + k];
+}
+
+std::array<double, kDim> Solver::body_force() const {
+  std::array<double, kDim> f{};
+  for (std::size_t k = 0; k < scene_.interface_count; ++k)
+    for (int d = 0; d < kDim; ++d)
+      f[d] -= ps_.p[ps_.first_body + k] * scene_.interface_normals[k * kDim + d] *
+              scene_.interface_areas[k];
+  return f;
+}
+
+double Solver::probe_pressure(double x, double y) const {
+  double sum = 0.0, wsum = 0.0;
+  neighbors_.near(x, y, [&](std::int32_t j) {
+    if (ps_.kind[j] == Kind::Ghost) return;
+    const double w = kernel_weight(std::hypot(ps_.r[0][j] - x, ps_.r[1][j] - y), model_.re_small);
+    sum += w * ps_.p[j];
+    wsum += w;
+  });
+  return wsum > 0.0 ? sum / wsum : 0.0;
+}
+
+double Solver::front_x() const {
+  const auto& t = cfg_.fluid().tank();
+  double front = 0.0;
+  for (std::size_t i = ps_.first_fluid; i < ps_.size(); ++i)
+    if (ps_.r[1][i] - t.lower().y() < 2.0 * model_.l0)
+      front = std::max(front, ps_.r[0][i] - t.lower().x());
+  return front;
+}
+
+}  // namespace mpsfem::mps

@@ -1,0 +1,86 @@
+#pragma once
+// The MPS time step (Section 2.1): explicit gravity and viscosity, collision, number density,
+// free surface, pressure Poisson equation with the mixed source term, pressure correction.
+#include <span>
+#include <string>
+#include <vector>
+
+#include "case.pb.h"
+#include "fluid_mps/model.hpp"
+#include "fluid_mps/neighbors.hpp"
+#include "fluid_mps/pressure_solver.hpp"
+#include "fluid_mps/scene.hpp"
+
+namespace mpsfem::mps {
+
+struct StepTimes {  // wall seconds of the last step, by phase
+  double neighbors = 0, assembly = 0, solve = 0, rest = 0;
+};
+
+class Solver {
+ public:
+  Solver(const config::Case& cfg, Scene scene);
+
+  // Eq. 20 with the current velocities, or the free-fall speed over the water's height if larger.
+  double stable_dt() const;
+  // Prescribed motion of the body for the coming step, per interface particle (reference
+  // displacement and velocity); ghosts follow their wall particle.
+  void set_body_motion(std::span<const double> displacement, std::span<const double> velocity);
+  // Advances by dt; throws UserError on a failed PPE, a NaN or a runaway particle.
+  void step(double dt);
+
+  // Puts back the state at the start of the last step (after a failed one), for the record.
+  void restore_last_good();
+
+  // Pressure on the body's interface particles, and the force -sum p n A it exerts.
+  void interface_pressure(std::span<double> out) const;
+  std::array<double, kDim> body_force() const;
+  double probe_pressure(double x, double y) const;
+  double front_x() const;  // largest x of fluid within 2 l0 of the floor, from the left wall
+  double max_speed() const;
+
+  const Particles& particles() const { return ps_; }
+  const Scene& scene() const { return scene_; }
+  const Model& model() const { return model_; }
+  const SolveStats& ppe_stats() const { return stats_; }
+  const StepTimes& times() const { return times_; }
+  double time() const { return time_; }
+  unsigned long steps() const { return steps_; }
+
+ private:
+  void explicit_step(double dt);
+  void collide(double dt);
+  void number_density_and_surface();
+  void assemble_ppe(double dt);
+  void solve_ppe();
+  void ghost_pressure();
+  void correct(double dt);
+  void reorder_fluid();
+  void check_health() const;
+
+  const config::Case& cfg_;
+  Scene scene_;
+  Particles& ps_;
+  Model model_;
+  NeighborList neighbors_;
+  PressureSolver pressure_solver_;
+  CsrMatrix ppe_;
+  std::vector<double> rhs_, unknowns_;
+  std::vector<std::int32_t> row_of_;  // particle -> PPE row, -1 for Dirichlet and ghosts
+  std::vector<std::int32_t> particle_of_row_;
+  std::array<std::vector<double>, kDim> scratch_;  // per-particle vector workspace
+  std::vector<double> backup_;                     // r, u, p at the start of the step
+  double backup_time_ = 0.0;
+  std::vector<double> body_reference_;  // positions of the body particles at t = 0
+  std::vector<std::int32_t> order_;
+  std::vector<double> reorder_buffer_;
+  SolveStats stats_;
+  StepTimes times_;
+  std::array<double, kDim> gravity_;
+  double reference_speed_ = 0.0;  // sqrt(2 g H), H the height of the tallest water block
+  double time_ = 0.0;
+  unsigned long steps_ = 0;
+  bool neighbors_built_ = false;
+};
+
+}  // namespace mpsfem::mps
