@@ -151,6 +151,18 @@ void check_fluid(const Checker& c, const Section& fluid, bool coupled) {
   c.range(fluid, "ppe_max_iterations", 1, 1e9, true, "must be at least 1");
   c.range(fluid, "collision_distance", 0.0, 1.0, false, "is a fraction of l0 in (0, 1)");
   c.range(fluid, "collision_restitution", 0.0, 1.0, true, "must lie in [0, 1]");
+  c.range(fluid, "reorder_every", 1, 1e9, true, "must be at least 1");
+  c.non_negative(fluid, "max_velocity");
+  c.range(fluid, "gradient_radius", 1.0, 10.0, false, "is in l0 and must lie in (1, 10)");
+  c.range(fluid, "laplacian_radius", 1.0, 10.0, false, "is in l0 and must lie in (1, 10)");
+  c.range(fluid, "surface_density", 0.0, 1.0, false, "must lie in (0, 1)");
+  c.range(fluid, "interior_density", 0.0, 1.0, false, "must lie in (0, 1)");
+  c.range(fluid, "surface_asymmetry", 0.0, 10.0, false, "must lie in (0, 10)");
+  for (int i = 0; i < c.count(fluid, "probes"); ++i) {
+    const Section probe = c.element(fluid, "probes", i);
+    c.require(probe, "name");
+    c.child(probe, "point", true);
+  }
   const auto& f = static_cast<const config::Fluid&>(*fluid.msg);
   if (!coupled || f.has_tank()) check_rectangle(c, c.child(fluid, "tank", true));
   if (c.count(fluid, "water") == 0)

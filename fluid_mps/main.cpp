@@ -9,6 +9,7 @@
 #include "common/case_loader.hpp"
 #include "common/cli.hpp"
 #include "common/error.hpp"
+#include "common/step_size.hpp"
 #include "coupler/adapter/participant.hpp"
 #include "fluid_mps/output.hpp"
 
@@ -78,7 +79,7 @@ int fluid_main(int argc, char** argv) {
       } else {
         const double left = cfg.end_time() - solver.time();
         if (left <= 1e-9 * cfg.end_time()) break;
-        dt = std::min(solver.stable_dt(), left);
+        dt = fit_to_end(solver.stable_dt(), left);
       }
       solver.step(dt);
       if (participant) {

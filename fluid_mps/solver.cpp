@@ -244,10 +244,13 @@ void Solver::solve_ppe() {
        << " iterations (fluid.ppe_max_iterations = " << f.ppe_max_iterations() << ")";
     throw UserError(os.str());
   }
+  // Water holds no tension here: negative pressures (from under-dense particles near the
+  // surface) are set to zero, the usual MPS practice, which also keeps Eq. 4 repulsive.
   const std::size_t n = ps_.size();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i)
-    if (ps_.kind[i] != Kind::Ghost) ps_.p[i] = row_of_[i] >= 0 ? unknowns_[row_of_[i]] : 0.0;
+    if (ps_.kind[i] != Kind::Ghost)
+      ps_.p[i] = row_of_[i] >= 0 ? std::max(unknowns_[row_of_[i]], 0.0) : 0.0;
 }
 
 void Solver::ghost_pressure() {
@@ -269,7 +272,7 @@ void Solver::ghost_pressure() {
         hydro += rho * gravity_[d] * dx[d];
       }
       const double w = kernel_weight(std::sqrt(r2), model_.re_small);
-      sum += w * (std::max(ps_.p[j], 0.0) + hydro);
+      sum += w * (ps_.p[j] + hydro);
       wsum += w;
     }
     ps_.p[i] = wsum > 0.0 ? std::max(sum / wsum, 0.0) : 0.0;
@@ -279,18 +282,17 @@ void Solver::ghost_pressure() {
 void Solver::correct(double dt) {
   const double rho = cfg_.fluid().density();
   const std::size_t n = ps_.size();
-  // Eq. 4 with the pair sum p_i + p_j, or with p_j - min(p) of the support; negative pressures
-  // are clipped so that the gradient never pulls particles together (tensile instability).
+  // Eq. 4 with the pair sum p_i + p_j, or with p_j - min(p) of the support.
   const bool pair_sum = cfg_.fluid().gradient_form() == config::Fluid::PAIR_SUM;
-  auto clipped = [&](std::int32_t j) { return std::max(ps_.p[j], 0.0); };
+  auto pressure = [&](std::int32_t j) { return ps_.p[j]; };
 #pragma omp parallel for schedule(static)
   for (std::size_t i = ps_.first_fluid; i < n; ++i) {
-    double base = clipped(static_cast<std::int32_t>(i));
+    double base = ps_.p[i];
     if (!pair_sum)
       for_each_within(
           ps_, neighbors_, i, model_.re_small,
-          [&](std::int32_t j, const Vec&, double, double) { base = std::min(base, clipped(j)); });
-    const Vec g = gradient(ps_, neighbors_, i, model_.re_small, model_.n0_small, clipped, base,
+          [&](std::int32_t j, const Vec&, double, double) { base = std::min(base, ps_.p[j]); });
+    const Vec g = gradient(ps_, neighbors_, i, model_.re_small, model_.n0_small, pressure, base,
                            pair_sum ? 1.0 : -1.0);
     for (int d = 0; d < kDim; ++d) scratch_[d][i] = g[d];
   }

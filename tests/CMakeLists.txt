@@ -5,16 +5,20 @@ target_link_libraries(hydrostatic_fluid PRIVATE mpsfem_adapter)
 
 function(mpsfem_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE GTest::gtest_main mpsfem_scheme mpsfem_adapter mpsfem_rigid)
+  target_link_libraries(${name} PRIVATE GTest::gtest_main mpsfem_scheme mpsfem_adapter mpsfem_rigid mpsfem_mps)
   target_compile_definitions(${name} PRIVATE
     MPSFEM_BIN_DIR="${CMAKE_BINARY_DIR}/bin" MPSFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30)
+  # ctest runs two tests at a time on two cores: one OpenMP thread each.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
 endfunction()
 
 mpsfem_test(test_kfbi coupler/test_kfbi.cpp)
 mpsfem_test(test_case_loader common/test_case_loader.cpp)
 mpsfem_test(test_protocol coupler/test_protocol.cpp)
 mpsfem_test(test_rigid_body structure_rigid/test_rigid_body.cpp)
+mpsfem_test(test_mps_operators fluid_mps/test_operators.cpp)
+mpsfem_test(test_hydrostatic fluid_mps/test_hydrostatic.cpp)
+mpsfem_test(test_dam_break fluid_mps/test_dam_break.cpp)
 mpsfem_test(test_coupled_standin integration/test_coupled_standin.cpp)
 add_dependencies(test_coupled_standin coupler structure_rigid hydrostatic_fluid)
 

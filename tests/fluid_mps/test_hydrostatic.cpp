@@ -1,0 +1,60 @@
+// Still water 0.3 m deep at l0 = 10 mm, 1 s: the pressure is hydrostatic and the water stays put.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+
+#include "tests/fluid_mps/run_fluid.hpp"
+
+namespace {
+
+using namespace mpsfem;
+
+TEST(Hydrostatic, PressureIsRhoGhAndTheSurfaceStaysFlat) {
+  const config::Case cfg = load_case(mpsfem::testing::case_path("hydrostatic_tank"));
+  const std::string file = mpsfem::testing::case_path("hydrostatic_tank");
+  mps::Solver solver(cfg, mps::build_scene(cfg, file));
+  const auto& probe = cfg.fluid().probes(0).point();
+  const double rho = cfg.fluid().density(), g = 9.81, l0 = cfg.fluid().l0();
+  const double level = cfg.fluid().water(0).upper().y();
+  double p_sum = 0.0;
+  int p_count = 0;
+  mpsfem::testing::run_fluid(cfg, solver, [&](const mps::Solver& s) {
+    if (s.time() < 0.5) return;  // time average over the second half second
+    p_sum += s.probe_pressure(probe.x(), probe.y());
+    ++p_count;
+  });
+  const double expected = rho * g * (level - probe.y());
+  EXPECT_NEAR(p_sum / p_count, expected, 0.05 * expected);
+
+  // Pressure grows with depth: layer averages of the interior pressure, 5 l0 thick, decrease
+  // upward; and no fluid particle has left the tank.
+  const mps::Particles& ps = solver.particles();
+  std::map<int, std::pair<double, int>> layers;
+  std::map<int, std::vector<double>> columns;  // top of the water per 4 l0 wide column
+  for (std::size_t i = ps.first_fluid; i < ps.size(); ++i) {
+    const double x = ps.r[0][i], y = ps.r[1][i];
+    EXPECT_TRUE(x > 0.0 && x < 0.4 && y > 0.0) << "particle " << i << " at " << x << ", " << y;
+    auto& layer = layers[static_cast<int>(y / (5 * l0))];
+    layer.first += ps.p[i];
+    ++layer.second;
+    columns[static_cast<int>(x / (4 * l0))].push_back(y);
+  }
+  double above = -1.0;
+  for (auto it = layers.rbegin(); it != layers.rend(); ++it) {
+    const double mean = it->second.first / it->second.second;
+    EXPECT_GT(mean, above) << "layer " << it->first;
+    above = mean;
+  }
+  // Flat surface: the second-highest particle of each column (one stray spray particle aside)
+  // lies within l0 of every other column's.
+  std::vector<double> tops;
+  for (auto& [c, ys] : columns) {
+    std::sort(ys.begin(), ys.end());
+    tops.push_back(ys[ys.size() - 2]);
+  }
+  const auto [lo, hi] = std::minmax_element(tops.begin(), tops.end());
+  EXPECT_LT(*hi - *lo, l0);
+}
+
+}  // namespace

@@ -1,0 +1,112 @@
+// The particle interaction models on a square lattice, where their exact properties hold.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "fluid_mps/model.hpp"
+#include "fluid_mps/operators.hpp"
+
+namespace {
+
+using namespace mpsfem::mps;
+
+constexpr double kL0 = 0.01;
+
+struct Lattice {
+  Particles ps;
+  NeighborList nl;
+  std::size_t centre = 0;
+};
+
+// A (2m+1)^2 block of fluid particles; the centre's supports are full for both radii.
+Lattice lattice(int m, double re_list) {
+  Lattice l;
+  for (int j = -m; j <= m; ++j)
+    for (int i = -m; i <= m; ++i) {
+      if (i == 0 && j == 0) l.centre = l.ps.size();
+      l.ps.add(Kind::Fluid, {0.3 + i * kL0, 0.2 + j * kL0});
+    }
+  l.nl.configure(re_list, {0.3 - m * kL0, 0.2 - m * kL0}, {0.3 + m * kL0, 0.2 + m * kL0});
+  l.nl.build(l.ps);
+  return l;
+}
+
+mpsfem::config::Fluid fluid() {
+  mpsfem::config::Fluid f;
+  f.set_l0(kL0);
+  return f;
+}
+
+TEST(Model, NumberDensityMatchesHandComputation) {
+  // re = 2.1 l0 covers 4 neighbours at l0, 4 at sqrt(2) l0 and 4 at 2 l0.
+  auto w = [](double r) { return 2.1 / (0.85 * r + 0.15 * 2.1) - 1.0; };
+  const double n0 = 4.0 * (w(1.0) + w(std::sqrt(2.0)) + w(2.0));
+  const Model m = lattice_model(fluid());
+  EXPECT_NEAR(m.n0_small, n0, 1e-12);
+  EXPECT_NEAR(m.n0_small, 4.91598, 1e-5);
+}
+
+TEST(Model, LambdaIsTheWeightedMeanSquareDistance) {
+  const Model m = lattice_model(fluid());
+  double num = 0.0, den = 0.0;  // Eq. 7 by direct enumeration of the lattice within 4.01 l0
+  for (int j = -5; j <= 5; ++j)
+    for (int i = -5; i <= 5; ++i) {
+      const double r = std::hypot(i, j) * kL0;
+      if ((i || j) && r < 4.01 * kL0) {
+        const double w = 4.01 * kL0 / (0.85 * r + 0.15 * 4.01 * kL0) - 1.0;
+        num += w * r * r;
+        den += w;
+      }
+    }
+  EXPECT_NEAR(m.lambda, num / den, 1e-15);
+  EXPECT_NEAR(m.n0_lap, den, 1e-12);
+  EXPECT_GT(m.lambda / (kL0 * kL0), 1.0);
+}
+
+TEST(Operators, GradientOfALinearFieldIsExactInTheInterior) {
+  const Model m = lattice_model(fluid());
+  Lattice l = lattice(6, m.re_lap);
+  auto f = [&](std::int32_t j) { return 5.0 + 300.0 * l.ps.r[0][j] - 70.0 * l.ps.r[1][j]; };
+  const Vec g = gradient(l.ps, l.nl, l.centre, m.re_small, m.n0_small, f, 0.0, 1.0);  // Eq. 4
+  EXPECT_NEAR(g[0], 300.0, 1e-9);
+  EXPECT_NEAR(g[1], -70.0, 1e-9);
+  // The Koshizuka-Oka form (p_j - p_min) gives the same gradient for a linear field.
+  const Vec g2 = gradient(l.ps, l.nl, l.centre, m.re_small, m.n0_small, f, f(0), -1.0);
+  EXPECT_NEAR(g2[0], 300.0, 1e-9);
+  EXPECT_NEAR(g2[1], -70.0, 1e-9);
+}
+
+TEST(Operators, LaplacianOfAQuadraticFieldIsExactInTheInterior) {
+  const Model m = lattice_model(fluid());
+  Lattice l = lattice(6, m.re_lap);
+  // f = 3 (x^2 + y^2) + x: Laplacian 12; Eq. 6 with lambda of Eq. 7 is exact on the lattice.
+  auto f = [&](std::int32_t j) {
+    const double x = l.ps.r[0][j], y = l.ps.r[1][j];
+    return 3.0 * (x * x + y * y) + x;
+  };
+  EXPECT_NEAR(laplacian(l.ps, l.nl, l.centre, m.re_lap, m.n0_lap, m.lambda, f), 12.0, 1e-8);
+}
+
+TEST(Operators, DivergenceOfALinearVelocityField) {
+  const Model m = lattice_model(fluid());
+  Lattice l = lattice(6, m.re_lap);
+  for (std::size_t i = 0; i < l.ps.size(); ++i) {  // u = (2x, -0.5y): divergence 1.5
+    l.ps.u[0][i] = 2.0 * l.ps.r[0][i];
+    l.ps.u[1][i] = -0.5 * l.ps.r[1][i];
+  }
+  EXPECT_NEAR(velocity_divergence(l.ps, l.nl, l.centre, m.re_small, m.n0_small), 1.5, 1e-10);
+}
+
+TEST(Operators, FullSupportHasLatticeDensityAndNoAsymmetry) {
+  const Model m = lattice_model(fluid());
+  Lattice l = lattice(6, m.re_lap);
+  Vec f;
+  EXPECT_NEAR(number_density(l.ps, l.nl, l.centre, m.re_small, m.n0_small, f), m.n0_small, 1e-12);
+  EXPECT_NEAR(std::hypot(f[0], f[1]), 0.0, 1e-12);
+  // A particle on the top row sees half a support: its asymmetry is the surface reference |F|0.
+  const std::size_t top = l.ps.size() - 7;  // middle of the top row of a 13 x 13 block
+  number_density(l.ps, l.nl, top, m.re_small, m.n0_small, f);
+  EXPECT_NEAR(std::hypot(f[0], f[1]), m.f0, 1e-12);
+}
+
+}  // namespace
