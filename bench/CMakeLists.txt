@@ -1,2 +1,6 @@
 add_executable(bench_exchange bench_exchange.cpp)
 target_link_libraries(bench_exchange PRIVATE mpsfem_adapter benchmark::benchmark)
+
+add_executable(bench_mps bench_mps.cpp)
+target_link_libraries(bench_mps PRIVATE mpsfem_mps)
+target_compile_definitions(bench_mps PRIVATE MPSFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,53 @@
+// MPS cost per particle and step on the dam break of Koshizuka & Oka, at about 5k, 20k and 80k
+// fluid particles, with 1 and 2 OpenMP threads: microseconds per particle per step, split into
+// neighbour search, PPE assembly, PPE solve and the rest, and the PPE iteration count.
+// Usage: bench_mps [CASE] [STEPS]   (default: cases/dam_break.case, 40 measured steps)
+#include <omp.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "common/case_loader.hpp"
+#include "fluid_mps/solver.hpp"
+
+using namespace mpsfem;
+
+int main(int argc, char** argv) {
+  const std::string file = argc > 1 ? argv[1] : std::string(MPSFEM_SOURCE_DIR) + "/cases/dam_break.case";
+  const int measured = argc > 2 ? std::atoi(argv[2]) : 40;
+  const config::Case base = load_case(file);
+  const double area = (base.fluid().water(0).upper().x() - base.fluid().water(0).lower().x()) *
+                      (base.fluid().water(0).upper().y() - base.fluid().water(0).lower().y());
+  std::printf("| fluid particles | threads | us/particle/step | neighbours | PPE assembly | PPE solve | rest | PPE iterations |\n");
+  std::printf("|---|---|---|---|---|---|---|---|\n");
+  for (double target : {5000.0, 20000.0, 80000.0}) {
+    config::Case cfg = base;
+    cfg.mutable_fluid()->set_l0(std::sqrt(area / target));
+    for (int threads : {1, 2}) {
+      omp_set_num_threads(threads);
+      mps::Solver solver(cfg, mps::build_scene(cfg, file));
+      const double fluid = static_cast<double>(solver.particles().size() - solver.particles().first_fluid);
+      // Warm-up: the column starts to fall and the pressure field forms.
+      for (int s = 0; s < 20; ++s) solver.step(solver.stable_dt());
+      mps::StepTimes sum;
+      double iterations = 0.0, wall = 0.0;
+      for (int s = 0; s < measured; ++s) {
+        const double start = omp_get_wtime();
+        solver.step(solver.stable_dt());
+        wall += omp_get_wtime() - start;
+        const mps::StepTimes& t = solver.times();
+        sum.neighbors += t.neighbors;
+        sum.assembly += t.assembly;
+        sum.solve += t.solve;
+        sum.rest += t.rest;
+        iterations += solver.ppe_stats().iterations;
+      }
+      const double per = 1e6 / (fluid * measured);
+      std::printf("| %.0f | %d | %.2f | %.2f | %.2f | %.2f | %.2f | %.0f |\n", fluid, threads, wall * per,
+                  sum.neighbors * per, sum.assembly * per, sum.solve * per, sum.rest * per, iterations / measured);
+      std::fflush(stdout);
+    }
+  }
+  return 0;
+}
