@@ -1,5 +1,7 @@
 // structure_rigid: the rigid-body structure participant, an alternative to structure_fem that
 // speaks the same protocol. Writes OUTPUT/structure_series.csv (and structure.h5).
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 
@@ -14,10 +16,23 @@ namespace {
 
 using namespace mpsfem;
 
-void record(TimeSeries& series, double t, const rigid::RigidBody& body, const Eigen::Vector3d& f) {
-  const double row[] = {
-      t,     body.q().x(), body.q().y(), body.q().z(), body.v().x(), body.v().y(), body.v().z(),
-      f.x(), f.y()};
+// Water-entry measures from the case: penetration of the lowest point below the still-water
+// level (the top of the highest water block) and the force coefficient F / (0.5 rho V0^2 2R).
+struct EntryMeasures {
+  explicit EntryMeasures(const config::Case& cfg) {
+    for (const auto& w : cfg.fluid().water()) level = std::max(level, w.upper().y());
+    radius = cfg.body().circle().radius();
+    const double v0 = std::hypot(cfg.body().initial_velocity().x(), cfg.body().initial_velocity().y());
+    dynamic = 0.5 * cfg.fluid().density() * v0 * v0 * 2.0 * radius;
+  }
+  double level = -std::numeric_limits<double>::infinity(), radius = 0.0, dynamic = 0.0;
+};
+
+void record(TimeSeries& series, double t, const rigid::RigidBody& body, const Eigen::Vector3d& f,
+            const EntryMeasures& m) {
+  const double row[] = {t, body.q().x(), body.q().y(), body.q().z(), body.v().x(), body.v().y(),
+                        body.v().z(), f.x(), f.y(), m.level - (body.q().y() - m.radius),
+                        m.dynamic > 0.0 ? f.y() / m.dynamic : 0.0};
   series.append(row);
 }
 
@@ -36,10 +51,11 @@ int rigid_main(int argc, char** argv) {
     participant.initialize({2, body.reference_positions(), body.reference_normals(), body.areas(),
                             body.segments(), body.areas().front()});
     TimeSeries series(cl.output_dir + "/structure_series.csv", cl.output_dir + "/structure.h5",
-                      {"t", "x", "y", "theta", "vx", "vy", "omega", "fx", "fy"});
+                      {"t", "x", "y", "theta", "vx", "vy", "omega", "fx", "fy", "penetration", "cd"});
+    const EntryMeasures measures(cfg);
     std::vector<double> displacement(2 * body.nodes()), velocity(2 * body.nodes());
     Eigen::Vector3d load = Eigen::Vector3d::Zero();
-    record(series, 0.0, body, load);
+    record(series, 0.0, body, load, measures);
     for (unsigned long step = 0;; ++step) {
       // Newmark is unconditionally stable for a rigid body: no limit of our own.
       const adapter::Decision d = participant.negotiate(std::numeric_limits<double>::infinity());
@@ -50,7 +66,7 @@ int rigid_main(int argc, char** argv) {
       for (unsigned s = 0; s < d.subcycles; ++s) body.step(d.dt / d.subcycles, load);
       participant.advance(d.dt);
       if ((step + 1) % cfg.structure().series_every() == 0)
-        record(series, participant.time(), body, load);
+        record(series, participant.time(), body, load, measures);
     }
     participant.finalize();
   } catch (const std::exception& e) {
