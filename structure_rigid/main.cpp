@@ -22,7 +22,8 @@ struct EntryMeasures {
   explicit EntryMeasures(const config::Case& cfg) {
     for (const auto& w : cfg.fluid().water()) level = std::max(level, w.upper().y());
     radius = cfg.body().circle().radius();
-    const double v0 = std::hypot(cfg.body().initial_velocity().x(), cfg.body().initial_velocity().y());
+    const double v0 =
+        std::hypot(cfg.body().initial_velocity().x(), cfg.body().initial_velocity().y());
     dynamic = 0.5 * cfg.fluid().density() * v0 * v0 * 2.0 * radius;
   }
   double level = -std::numeric_limits<double>::infinity(), radius = 0.0, dynamic = 0.0;
@@ -30,8 +31,16 @@ struct EntryMeasures {
 
 void record(TimeSeries& series, double t, const rigid::RigidBody& body, const Eigen::Vector3d& f,
             const EntryMeasures& m) {
-  const double row[] = {t, body.q().x(), body.q().y(), body.q().z(), body.v().x(), body.v().y(),
-                        body.v().z(), f.x(), f.y(), m.level - (body.q().y() - m.radius),
+  const double row[] = {t,
+                        body.q().x(),
+                        body.q().y(),
+                        body.q().z(),
+                        body.v().x(),
+                        body.v().y(),
+                        body.v().z(),
+                        f.x(),
+                        f.y(),
+                        m.level - (body.q().y() - m.radius),
                         m.dynamic > 0.0 ? f.y() / m.dynamic : 0.0};
   series.append(row);
 }
@@ -50,8 +59,9 @@ int rigid_main(int argc, char** argv) {
   try {
     participant.initialize({2, body.reference_positions(), body.reference_normals(), body.areas(),
                             body.segments(), body.areas().front()});
-    TimeSeries series(cl.output_dir + "/structure_series.csv", cl.output_dir + "/structure.h5",
-                      {"t", "x", "y", "theta", "vx", "vy", "omega", "fx", "fy", "penetration", "cd"});
+    TimeSeries series(
+        cl.output_dir + "/structure_series.csv", cl.output_dir + "/structure.h5",
+        {"t", "x", "y", "theta", "vx", "vy", "omega", "fx", "fy", "penetration", "cd"});
     const EntryMeasures measures(cfg);
     std::vector<double> displacement(2 * body.nodes()), velocity(2 * body.nodes());
     Eigen::Vector3d load = Eigen::Vector3d::Zero();
