@@ -35,6 +35,7 @@ add_subdirectory(common)
 add_subdirectory(coupler)
 add_subdirectory(structure_rigid)
 add_subdirectory(fluid_mps)
+add_subdirectory(structure_fem)
 
 enable_testing()
 add_subdirectory(tests)

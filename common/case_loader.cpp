@@ -186,6 +186,34 @@ void check_rigid(const Checker& c, const Section& rigid) {
   c.range(rigid, "surface_nodes", 3, 1e7, true, "a closed surface needs at least 3 nodes");
 }
 
+void check_fem(const Checker& c, const Section& fem, bool has_body) {
+  c.positive(fem, "youngs_modulus");
+  c.positive(fem, "density");
+  c.positive(fem, "thickness");
+  c.range(fem, "poisson_ratio", -1.0, 0.5, false, "must lie in (-1, 0.5)");
+  c.require(fem, "elements");
+  c.range(fem, "elements", 1, 1e7, true, "must be at least 1");
+  c.range(fem, "layers", 1, 1e4, true, "must be at least 1");
+  for (const char* f : {"rayleigh_mass", "rayleigh_stiffness", "damping_ratio_1", "damping_frequency_1",
+                        "damping_ratio_2", "damping_frequency_2", "fixed_dt"})
+    c.non_negative(fem, f);
+  c.range(fem, "snapshot_every", 1, 1e9, true, "must be at least 1");
+  const auto& f = static_cast<const config::FemStructure&>(*fem.msg);
+  if (f.has_ring() == f.has_beam()) c.fail(fem.line, fem.path, "needs exactly one geometry: ring {} or beam {...}");
+  if (f.has_ring()) {
+    if (!has_body) c.fail(fem.line, fem.path + ".ring", "needs body.circle for its outer radius");
+    c.range(fem, "elements", 3, 1e7, true, "a ring needs at least 3 elements");
+  } else {
+    const Section beam = c.child(fem, "beam", true);
+    c.child(beam, "root", true);
+    c.positive(beam, "length");
+  }
+  if ((f.damping_ratio_1() > 0 || f.damping_ratio_2() > 0) &&
+      !(f.damping_frequency_1() > 0 && f.damping_frequency_2() > 0 &&
+        f.damping_frequency_1() != f.damping_frequency_2()))
+    c.fail(fem.line, fem.path, "damping ratios need two different positive damping frequencies");
+}
+
 void check_coupling(const Checker& c, const Section& coupling) {
   c.positive(coupling, "max_dt");
   c.positive(coupling, "kfbi_radius");
@@ -226,22 +254,30 @@ config::Case load_case(const std::string& path) {
   c.require(root, "name");
   c.positive(root, "end_time");
   c.child(root, "gravity", true);
-  const bool coupled = cfg.has_structure();
-  check_fluid(c, c.child(root, "fluid", true), coupled);
-  if (coupled) {
+  if (!cfg.has_fluid() && !cfg.has_structure())
+    c.fail(1, "a case needs a fluid section, a structure section, or both");
+  const bool coupled = cfg.has_structure() && cfg.has_fluid();
+  if (cfg.has_fluid()) check_fluid(c, c.child(root, "fluid", true), coupled);
+  if (cfg.has_structure()) {
     const Section structure = c.child(root, "structure", true);
     c.range(structure, "series_every", 1, 1e9, true, "must be at least 1");
     if (cfg.structure().solver() == "structure_rigid" || cfg.structure().has_rigid())
       check_rigid(c, c.child(structure, "rigid", true));
-    check_coupling(c, c.child(root, "coupling", true));
+    if (cfg.structure().solver() == "structure_fem" || cfg.structure().has_fem())
+      check_fem(c, c.child(structure, "fem", true), cfg.has_body());
+  }
+  if (cfg.has_body()) {
     const Section body = c.child(root, "body", true);
     const Section circle = c.child(body, "circle", true);
     c.child(circle, "center", true);
     c.positive(circle, "radius");
-    const double r = cfg.body().circle().radius();
-    if (r < cfg.fluid().l0())
+    if (cfg.has_fluid() && cfg.body().circle().radius() < cfg.fluid().l0())
       c.fail(Checker::line_of(circle, circle.msg->GetDescriptor()->FindFieldByName("radius"), -1),
              circle.path + ".radius", "is smaller than fluid.l0");
+  }
+  if (coupled) {
+    check_coupling(c, c.child(root, "coupling", true));
+    c.child(root, "body", true);
   }
   return cfg;
 }

@@ -20,8 +20,10 @@ int coupler_main(int argc, char** argv) {
   if (cl.extra.contains("--print")) {
     if (cl.extra.at("--print") != "participants")
       throw UserError("--print takes 'participants', not '" + cl.extra.at("--print") + "'");
-    std::printf("%s%s%s\n", cfg.fluid().solver().c_str(), cfg.has_structure() ? " " : "",
-                cfg.has_structure() ? cfg.structure().solver().c_str() : "");
+    const std::string fluid = cfg.has_fluid() ? cfg.fluid().solver() : "";
+    const std::string structure = cfg.has_structure() ? cfg.structure().solver() : "";
+    std::printf("%s%s%s\n", fluid.c_str(), fluid.empty() || structure.empty() ? "" : " ",
+                structure.c_str());
     return 0;
   }
   const std::string endpoint = cl.endpoint.empty() ? cfg.coupling().endpoint() : cl.endpoint;

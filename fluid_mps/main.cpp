@@ -35,6 +35,8 @@ int fluid_main(int argc, char** argv) {
   const CommandLine cl = parse_command_line(
       argc, argv, {"fluid_mps", "Moving Particle Semi-implicit fluid solver", {}});
   const config::Case cfg = load_case(cl.case_file);
+  if (!cfg.has_fluid())
+    throw UserError(cl.case_file + ": fluid section missing (required by fluid_mps)");
   if (!cfg.fluid().has_tank())
     throw UserError(cl.case_file + ": fluid.tank missing (required by fluid_mps)");
   if (cfg.fluid().threads() > 0) omp_set_num_threads(cfg.fluid().threads());

@@ -9,6 +9,7 @@
 #include "common/cli.hpp"
 #include "common/error.hpp"
 #include "common/time_series.hpp"
+#include "common/water_entry.hpp"
 #include "coupler/adapter/participant.hpp"
 #include "structure_rigid/rigid_body.hpp"
 
@@ -16,21 +17,8 @@ namespace {
 
 using namespace mpsfem;
 
-// Water-entry measures from the case: penetration of the lowest point below the still-water
-// level (the top of the highest water block) and the force coefficient F / (0.5 rho V0^2 2R).
-struct EntryMeasures {
-  explicit EntryMeasures(const config::Case& cfg) {
-    for (const auto& w : cfg.fluid().water()) level = std::max(level, w.upper().y());
-    radius = cfg.body().circle().radius();
-    const double v0 =
-        std::hypot(cfg.body().initial_velocity().x(), cfg.body().initial_velocity().y());
-    dynamic = 0.5 * cfg.fluid().density() * v0 * v0 * 2.0 * radius;
-  }
-  double level = -std::numeric_limits<double>::infinity(), radius = 0.0, dynamic = 0.0;
-};
-
 void record(TimeSeries& series, double t, const rigid::RigidBody& body, const Eigen::Vector3d& f,
-            const EntryMeasures& m) {
+            const WaterEntry& m) {
   const double row[] = {t,
                         body.q().x(),
                         body.q().y(),
@@ -40,8 +28,8 @@ void record(TimeSeries& series, double t, const rigid::RigidBody& body, const Ei
                         body.v().z(),
                         f.x(),
                         f.y(),
-                        m.level - (body.q().y() - m.radius),
-                        m.dynamic > 0.0 ? f.y() / m.dynamic : 0.0};
+                        m.penetration(body.q().y() - m.radius),
+                        m.coefficient(f.y())};
   series.append(row);
 }
 
@@ -62,7 +50,7 @@ int rigid_main(int argc, char** argv) {
     TimeSeries series(
         cl.output_dir + "/structure_series.csv", cl.output_dir + "/structure.h5",
         {"t", "x", "y", "theta", "vx", "vy", "omega", "fx", "fy", "penetration", "cd"});
-    const EntryMeasures measures(cfg);
+    const WaterEntry measures(cfg);
     std::vector<double> displacement(2 * body.nodes()), velocity(2 * body.nodes());
     Eigen::Vector3d load = Eigen::Vector3d::Zero();
     record(series, 0.0, body, load, measures);

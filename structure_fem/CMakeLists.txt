@@ -1,0 +1,6 @@
+add_library(mpsfem_fem STATIC elements.cpp mesh.cpp modal.cpp model.cpp newmark.cpp)
+target_include_directories(mpsfem_fem PUBLIC ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(mpsfem_fem PUBLIC mpsfem_common Eigen3::Eigen ${CHOLMOD_LIBRARY})
+
+add_executable(structure_fem main.cpp)
+target_link_libraries(structure_fem PRIVATE mpsfem_fem mpsfem_adapter)

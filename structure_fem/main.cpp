@@ -1,0 +1,286 @@
+// structure_fem: the finite element structure solver. Standalone it runs a static, modal
+// (--modes K) or transient analysis with the case's prescribed loads; with a fluid in the case it
+// is the structure participant of the coupler.
+#include <cmath>
+#include <cstdio>
+#include <optional>
+
+#include "common/case_loader.hpp"
+#include "common/cli.hpp"
+#include "common/error.hpp"
+#include "common/snapshots.hpp"
+#include "common/step_size.hpp"
+#include "common/time_series.hpp"
+#include "common/water_entry.hpp"
+#include "coupler/adapter/participant.hpp"
+#include "structure_fem/modal.hpp"
+#include "structure_fem/newmark.hpp"
+
+namespace {
+
+using namespace mpsfem;
+using Eigen::VectorXd;
+
+// structure_series.csv: centroid and load always; ring diameters or beam tip as the mesh allows.
+class Recorder {
+ public:
+  Recorder(const config::Case& cfg, const fem::Model& model, const std::string& dir)
+      : mesh_(model.mesh()), entry_(cfg) {
+    std::vector<std::string> cols = {"t", "x", "y", "vx", "vy", "fx", "fy"};
+    ring_ = mesh_.diameter_nodes[0] >= 0;
+    if (ring_) cols.insert(cols.end(), {"d_vertical", "d_horizontal", "max_radial_dev"});
+    if (ring_ && entry_.active()) cols.insert(cols.end(), {"penetration", "cd"});
+    if (!mesh_.tip_nodes.empty()) cols.insert(cols.end(), {"tip_dx", "tip_dy"});
+    series_ = std::make_unique<TimeSeries>(dir + "/structure_series.csv",
+                                           dir + "/structure_series.h5", cols);
+    row_.resize(cols.size());
+    // Lumped nodal masses (row sums of M) weight the centroid.
+    const VectorXd ones = VectorXd::Ones(mesh_.dofs());
+    const VectorXd rows = model.mass() * ones;
+    for (int n = 0; n < mesh_.nodes(); ++n) weight_.push_back(rows[n * mesh_.dofs_per_node]);
+    total_ = 0.0;
+    for (double w : weight_) total_ += w;
+  }
+
+  void record(double t, const VectorXd& u, const VectorXd& v, double fx, double fy) {
+    const int dpn = mesh_.dofs_per_node;
+    double c[4] = {};
+    for (int n = 0; n < mesh_.nodes(); ++n) {
+      c[0] += weight_[n] * (mesh_.x[n] + u[n * dpn]);
+      c[1] += weight_[n] * (mesh_.y[n] + u[n * dpn + 1]);
+      c[2] += weight_[n] * v[n * dpn];
+      c[3] += weight_[n] * v[n * dpn + 1];
+    }
+    std::size_t k = 0;
+    row_[k++] = t;
+    for (double ci : c) row_[k++] = ci / total_;
+    row_[k++] = fx;
+    row_[k++] = fy;
+    auto pos = [&](int n, int d) { return (d == 0 ? mesh_.x[n] : mesh_.y[n]) + u[n * dpn + d]; };
+    if (ring_) {
+      const auto& q = mesh_.diameter_nodes;  // 0, 90, 180, 270 degrees
+      row_[k++] = (pos(q[1], 1) - pos(q[3], 1)) - (mesh_.y[q[1]] - mesh_.y[q[3]]);
+      row_[k++] = (pos(q[0], 0) - pos(q[2], 0)) - (mesh_.x[q[0]] - mesh_.x[q[2]]);
+      const double cx = c[0] / total_, cy = c[1] / total_;
+      double cx0 = 0.0, cy0 = 0.0;
+      for (int n = 0; n < mesh_.nodes(); ++n) {
+        cx0 += weight_[n] * mesh_.x[n] / total_;
+        cy0 += weight_[n] * mesh_.y[n] / total_;
+      }
+      double dev = 0.0, lowest = 1e300;
+      for (int n : mesh_.interface) {
+        const double r = std::hypot(pos(n, 0) - cx, pos(n, 1) - cy);
+        const double r0 = std::hypot(mesh_.x[n] - cx0, mesh_.y[n] - cy0);
+        dev = std::max(dev, std::fabs(r - r0));
+        lowest = std::min(lowest, pos(n, 1));
+      }
+      row_[k++] = dev;
+      if (entry_.active()) {
+        row_[k++] = entry_.penetration(lowest);
+        row_[k++] = entry_.coefficient(fy);
+      }
+    }
+    if (!mesh_.tip_nodes.empty()) {
+      double dx = 0.0, dy = 0.0;
+      for (int n : mesh_.tip_nodes) {
+        dx += u[n * dpn] / mesh_.tip_nodes.size();
+        dy += u[n * dpn + 1] / mesh_.tip_nodes.size();
+      }
+      row_[k++] = dx;
+      row_[k++] = dy;
+    }
+    series_->append(row_);
+  }
+
+ private:
+  const fem::Mesh& mesh_;
+  WaterEntry entry_;
+  bool ring_ = false;
+  std::unique_ptr<TimeSeries> series_;
+  std::vector<double> row_, weight_;
+  double total_ = 0.0;
+};
+
+// structure.h5 + structure.xdmf: the deformed mesh with displacement and velocity.
+class MeshSnapshots {
+ public:
+  MeshSnapshots(const fem::Mesh& mesh, const std::string& dir)
+      : mesh_(mesh),
+        out_(dir + "/structure.h5", mesh.quads.empty() ? "Polyline" : "Quadrilateral",
+             mesh.quads.empty() ? 2 : 4) {
+    std::vector<int> cells;
+    for (const auto& e : mesh.frames) cells.insert(cells.end(), e.begin(), e.end());
+    for (const auto& e : mesh.quads) cells.insert(cells.end(), e.begin(), e.end());
+    out_.set_connectivity(cells);
+  }
+  void write(double t, const VectorXd& u, const VectorXd& v) {
+    const int n = mesh_.nodes(), dpn = mesh_.dofs_per_node;
+    field_.resize(n);
+    out_.begin(t, n);
+    auto put = [&](const char* name, auto value) {
+      for (int i = 0; i < n; ++i) field_[i] = value(i);
+      out_.write(name, field_);
+    };
+    put("x", [&](int i) { return mesh_.x[i] + u[i * dpn]; });
+    put("y", [&](int i) { return mesh_.y[i] + u[i * dpn + 1]; });
+    put("ux", [&](int i) { return u[i * dpn]; });
+    put("uy", [&](int i) { return u[i * dpn + 1]; });
+    put("vx", [&](int i) { return v[i * dpn]; });
+    put("vy", [&](int i) { return v[i * dpn + 1]; });
+    out_.end();
+  }
+
+ private:
+  const fem::Mesh& mesh_;
+  Snapshots out_;
+  std::vector<double> field_;
+};
+
+VectorXd tip_load(const config::Case& cfg, const fem::Model& model) {
+  VectorXd f = VectorXd::Zero(model.mesh().dofs());
+  const auto& mesh = model.mesh();
+  if (!cfg.structure().fem().has_beam()) return f;
+  const auto& p = cfg.structure().fem().beam().tip_load();
+  for (int n : mesh.tip_nodes) {
+    f[n * mesh.dofs_per_node] += p.x() / mesh.tip_nodes.size();
+    f[n * mesh.dofs_per_node + 1] += p.y() / mesh.tip_nodes.size();
+  }
+  return f;
+}
+
+int run_modes(const fem::Model& model, int count, const std::string& dir) {
+  const fem::Modes modes = fem::natural_modes(model, count);
+  TimeSeries csv(dir + "/modes.csv", "", {"mode", "frequency_hz", "rigid_body"});
+  MeshSnapshots shapes(model.mesh(), dir);
+  for (std::size_t q = 0; q < modes.frequencies.size(); ++q) {
+    std::printf("%.6g\n", modes.frequencies[q]);
+    const double row[] = {static_cast<double>(q + 1), modes.frequencies[q],
+                          modes.frequencies[q] == 0.0 ? 1.0 : 0.0};
+    csv.append(row);
+    // Each mode as a snapshot whose "time" is its index, scaled to a peak displacement of 1 cm.
+    const VectorXd shape = modes.shapes.col(q);
+    const double peak = shape.cwiseAbs().maxCoeff();
+    shapes.write(static_cast<double>(q + 1), peak > 0 ? VectorXd(shape * (0.01 / peak)) : shape,
+                 VectorXd::Zero(shape.size()));
+  }
+  std::fprintf(stderr, "structure_fem: %d rigid-body modes among the %zu lowest\n",
+               modes.rigid_body_modes, modes.frequencies.size());
+  return 0;
+}
+
+int fem_main(int argc, char** argv) {
+  const CommandLine cl = parse_command_line(
+      argc, argv,
+      {"structure_fem",
+       "finite element structure solver (frames, plane elements, Newmark)",
+       {{"--modes K",
+         "print the K lowest natural frequencies (Hz) and write modes.csv, structure.h5"},
+        {"--analysis A",
+         "static or transient with the case's loads (default: coupled when the case has a "
+         "fluid)"}}});
+  const config::Case cfg = load_case(cl.case_file);
+  if (!cfg.has_structure() || !cfg.structure().has_fem())
+    throw UserError(cl.case_file + ": structure.fem missing (required by structure_fem)");
+  const fem::Model model(cfg);
+  const fem::Mesh& mesh = model.mesh();
+  if (cl.extra.contains("--modes"))
+    return run_modes(model, std::stoi(cl.extra.at("--modes")), cl.output_dir);
+
+  const std::string analysis = cl.extra.contains("--analysis") ? cl.extra.at("--analysis")
+                               : cfg.has_fluid()               ? "coupled"
+                                                               : "transient";
+  Recorder recorder(cfg, model, cl.output_dir);
+  MeshSnapshots snapshots(mesh, cl.output_dir);
+  const VectorXd prescribed = tip_load(cfg, model) + model.gravity_load();
+  if (analysis == "static") {
+    const VectorXd u = fem::solve_static(model, prescribed);
+    recorder.record(0.0, u, VectorXd::Zero(u.size()), prescribed[0], prescribed[1]);
+    snapshots.write(0.0, u, VectorXd::Zero(u.size()));
+    return 0;
+  }
+  if (analysis != "transient" && analysis != "coupled")
+    throw UserError("--analysis takes static or transient, not '" + analysis + "'");
+
+  fem::Newmark newmark(model);
+  const int dpn = mesh.dofs_per_node, every = cfg.structure().fem().snapshot_every();
+  const int series_every = cfg.structure().series_every();
+  VectorXd load = prescribed;
+  auto resultant = [&](const VectorXd& f) {
+    double fx = 0, fy = 0;
+    for (int n = 0; n < mesh.nodes(); ++n) {
+      fx += f[n * dpn];
+      fy += f[n * dpn + 1];
+    }
+    return std::pair{fx, fy};
+  };
+  recorder.record(0.0, newmark.displacement(), newmark.velocity(), 0.0, 0.0);
+  snapshots.write(0.0, newmark.displacement(), newmark.velocity());
+
+  if (analysis == "transient") {
+    const double dt0 =
+        cfg.structure().fem().fixed_dt() > 0 ? cfg.structure().fem().fixed_dt() : model.stable_dt();
+    double t = 0.0;
+    for (unsigned long step = 1; cfg.end_time() - t > 1e-12 * cfg.end_time(); ++step) {
+      const double dt = fit_to_end(dt0, cfg.end_time() - t);
+      newmark.step(dt, load);
+      t += dt;
+      if (step % series_every == 0)
+        recorder.record(t, newmark.displacement(), newmark.velocity(), 0.0, 0.0);
+      if (step % every == 0) snapshots.write(t, newmark.displacement(), newmark.velocity());
+    }
+    return 0;
+  }
+
+  if (mesh.interface.empty())
+    throw UserError(cl.case_file +
+                    ": structure.fem.beam cannot be coupled yet (no wetted surface)");
+  const config::Coupling& k = cfg.coupling();
+  adapter::Participant participant(
+      wire::STRUCTURE, "structure_fem", cl.endpoint.empty() ? k.endpoint() : cl.endpoint,
+      {k.heartbeat_interval(), k.participant_timeout(), k.connect_timeout()});
+  try {
+    std::vector<double> positions;
+    for (int n : mesh.interface) positions.insert(positions.end(), {mesh.x[n], mesh.y[n]});
+    participant.initialize({2, positions, mesh.interface_normals, mesh.interface_areas,
+                            mesh.segments, mesh.interface_areas.front()});
+    const std::size_t m = mesh.interface.size();
+    std::vector<double> displacement(2 * m), velocity(2 * m);
+    for (unsigned long step = 1;; ++step) {
+      const adapter::Decision d = participant.negotiate(model.stable_dt());
+      if (d.stop) break;
+      const VectorXd u = newmark.displacement(), v = newmark.velocity();
+      for (std::size_t i = 0; i < m; ++i)
+        for (int c = 0; c < 2; ++c) {
+          displacement[2 * i + c] = u[mesh.interface[i] * dpn + c];
+          velocity[2 * i + c] = v[mesh.interface[i] * dpn + c];
+        }
+      participant.write_state(displacement, velocity);
+      const wire::InterfaceLoad& l = participant.read_load();
+      load = model.gravity_load();
+      VectorXd fluid = VectorXd::Zero(mesh.dofs());
+      if (l.pressure_size() == static_cast<int>(m))
+        model.add_pressure_load(std::span(l.pressure().data(), m), fluid);
+      else
+        model.add_nodal_forces(std::span(l.nodal_force().data(), 2 * m), fluid);
+      load += fluid;
+      for (unsigned s = 0; s < d.subcycles; ++s) newmark.step(d.dt / d.subcycles, load);
+      participant.advance(d.dt);
+      const auto [fx, fy] = resultant(fluid);
+      if (step % series_every == 0)
+        recorder.record(participant.time(), newmark.displacement(), newmark.velocity(), fx, fy);
+      if (step % every == 0)
+        snapshots.write(participant.time(), newmark.displacement(), newmark.velocity());
+    }
+    participant.finalize();
+  } catch (const std::exception& e) {
+    participant.fail(e.what());
+    throw;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return mpsfem::run_main("structure_fem", fem_main, argc, argv);
+}

@@ -1,0 +1,35 @@
+#pragma once
+// The structure's finite element mesh, generated from the case: a ring around the body (the
+// cylindrical shell) or a clamped beam, of frame or plane elements.
+#include <array>
+#include <vector>
+
+#include "case.pb.h"
+
+namespace mpsfem::fem {
+
+struct Mesh {
+  int dofs_per_node = 3;                   // 3 for frames (u, v, theta), 2 for plane elements
+  std::vector<double> x, y;                // reference node positions
+  std::vector<std::array<int, 2>> frames;  // node pairs
+  std::vector<std::array<int, 4>> quads;   // counter-clockwise
+  std::vector<int> fixed_dofs;
+  // The wetted surface: nodes in order, outward normals, wetted length per node, and segments
+  // (pairs of positions in `interface`) that carry the pressure.
+  std::vector<int> interface;
+  std::vector<double> interface_normals, interface_areas;
+  std::vector<unsigned> segments;
+  double wetted_per_length =
+      1.0;  // wetted length per element edge length (frames sit on the mean radius)
+  // Nodes through which the ring's diameters are measured (0, 90, 180, 270 degrees), or -1.
+  std::array<int, 4> diameter_nodes{-1, -1, -1, -1};
+  std::vector<int> tip_nodes;  // free end of a beam
+  double min_edge = 0.0;       // shortest element edge, for Eq. 21
+
+  int nodes() const { return static_cast<int>(x.size()); }
+  int dofs() const { return nodes() * dofs_per_node; }
+};
+
+Mesh build_mesh(const config::Case& cfg);
+
+}  // namespace mpsfem::fem

@@ -1,0 +1,108 @@
+#include "structure_fem/model.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "structure_fem/elements.hpp"
+
+namespace mpsfem::fem {
+
+Model::Model(const config::Case& cfg) : f_(cfg.structure().fem()), mesh_(build_mesh(cfg)) {
+  const bool strain = f_.plane_model() == config::FemStructure::PLANE_STRAIN;
+  const double nu = f_.poisson_ratio();
+  // A frame in plane strain bends with the plate modulus E / (1 - nu^2).
+  const Material frame_mat{strain ? f_.youngs_modulus() / (1 - nu * nu) : f_.youngs_modulus(), nu,
+                           f_.density(), strain};
+  const Material plane_mat{f_.youngs_modulus(), nu, f_.density(), strain};
+  const int ndof = mesh_.dofs();
+  std::vector<Eigen::Triplet<double>> kt, mt;
+  auto scatter = [&](const auto& ke, const auto& me, const int* dofs, int n) {
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        kt.emplace_back(dofs[i], dofs[j], ke(i, j));
+        mt.emplace_back(dofs[i], dofs[j], me(i, j));
+      }
+  };
+  for (const auto& e : mesh_.frames) {
+    Matrix6 ke, me;
+    frame_matrices(mesh_.x[e[0]], mesh_.y[e[0]], mesh_.x[e[1]], mesh_.y[e[1]], f_.thickness(),
+                   frame_mat, f_.lumped_mass(), ke, me);
+    const int dofs[6] = {3 * e[0], 3 * e[0] + 1, 3 * e[0] + 2,
+                         3 * e[1], 3 * e[1] + 1, 3 * e[1] + 2};
+    scatter(ke, me, dofs, 6);
+  }
+  for (const auto& e : mesh_.quads) {
+    const double x[4] = {mesh_.x[e[0]], mesh_.x[e[1]], mesh_.x[e[2]], mesh_.x[e[3]]};
+    const double y[4] = {mesh_.y[e[0]], mesh_.y[e[1]], mesh_.y[e[2]], mesh_.y[e[3]]};
+    Matrix8 ke, me;
+    quad_matrices(x, y, plane_mat, f_.lumped_mass(), ke, me);
+    int dofs[8];
+    for (int a = 0; a < 4; ++a) {
+      dofs[2 * a] = 2 * e[a];
+      dofs[2 * a + 1] = 2 * e[a] + 1;
+    }
+    scatter(ke, me, dofs, 8);
+  }
+  k_.resize(ndof, ndof);
+  m_.resize(ndof, ndof);
+  k_.setFromTriplets(kt.begin(), kt.end());
+  m_.setFromTriplets(mt.begin(), mt.end());
+
+  // Eq. 13: b1, b2 given, or from zeta_i = b1 / (2 w_i) + b2 w_i / 2 at two frequencies.
+  b1_ = f_.rayleigh_mass();
+  b2_ = f_.rayleigh_stiffness();
+  if (f_.damping_ratio_1() > 0.0 || f_.damping_ratio_2() > 0.0) {
+    const double w1 = 2 * std::numbers::pi * f_.damping_frequency_1();
+    const double w2 = 2 * std::numbers::pi * f_.damping_frequency_2();
+    const double z1 = f_.damping_ratio_1(), z2 = f_.damping_ratio_2();
+    b2_ = 2.0 * (z2 * w2 - z1 * w1) / (w2 * w2 - w1 * w1);
+    b1_ = 2.0 * z1 * w1 - b2_ * w1 * w1;
+  }
+
+  std::vector<bool> fixed(ndof, false);
+  for (int d : mesh_.fixed_dofs) fixed[d] = true;
+  for (int d = 0; d < ndof; ++d)
+    if (!fixed[d]) free_.push_back(d);
+
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(ndof);
+  for (int n = 0; n < mesh_.nodes(); ++n) {
+    g[n * mesh_.dofs_per_node] = cfg.gravity().x();
+    g[n * mesh_.dofs_per_node + 1] = cfg.gravity().y();
+  }
+  gravity_ = m_ * g;
+}
+
+void Model::add_pressure_load(std::span<const double> pressure, Eigen::VectorXd& f) const {
+  const int dpn = mesh_.dofs_per_node;
+  for (std::size_t s = 0; s + 1 < mesh_.segments.size(); s += 2) {
+    const int ia = mesh_.segments[s], ib = mesh_.segments[s + 1];
+    const int a = mesh_.interface[ia], b = mesh_.interface[ib];
+    const double dx = mesh_.x[b] - mesh_.x[a], dy = mesh_.y[b] - mesh_.y[a];
+    const double len = std::hypot(dx, dy);
+    const double nx = dy / len, ny = -dx / len;  // outward for a counter-clockwise surface
+    const double wetted = len * mesh_.wetted_per_length;
+    // -p n over the segment with p linear between its ends: consistent nodal forces.
+    const double fa = -wetted / 6.0 * (2.0 * pressure[ia] + pressure[ib]);
+    const double fb = -wetted / 6.0 * (pressure[ia] + 2.0 * pressure[ib]);
+    f[a * dpn] += fa * nx;
+    f[a * dpn + 1] += fa * ny;
+    f[b * dpn] += fb * nx;
+    f[b * dpn + 1] += fb * ny;
+  }
+}
+
+void Model::add_nodal_forces(std::span<const double> forces, Eigen::VectorXd& f) const {
+  const int dpn = mesh_.dofs_per_node;
+  for (std::size_t k = 0; k < mesh_.interface.size(); ++k) {
+    f[mesh_.interface[k] * dpn] += forces[2 * k];
+    f[mesh_.interface[k] * dpn + 1] += forces[2 * k + 1];
+  }
+}
+
+double Model::stable_dt() const {
+  const double E = f_.youngs_modulus(), nu = f_.poisson_ratio(), rho = f_.density();
+  const double cs = std::sqrt(E * (1 - nu) / (rho * (1 + nu) * (1 - 2 * nu)));  // Eq. 22
+  return mesh_.min_edge / cs;                                                   // Eq. 21
+}
+
+}  // namespace mpsfem::fem

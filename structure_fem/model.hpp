@@ -1,0 +1,46 @@
+#pragma once
+// The assembled linear model M y'' + C y' + K y = F (Eq. 12) on the mesh, with Rayleigh damping
+// C = b1 M + b2 K (Eq. 13), the loads the coupler's pressures produce, and the stable step of
+// Eqs. 21-22.
+#include <Eigen/SparseCore>
+#include <span>
+#include <vector>
+
+#include "case.pb.h"
+#include "structure_fem/mesh.hpp"
+
+namespace mpsfem::fem {
+
+using SparseMatrix = Eigen::SparseMatrix<double>;
+
+class Model {
+ public:
+  explicit Model(const config::Case& cfg);
+
+  const Mesh& mesh() const { return mesh_; }
+  const SparseMatrix& stiffness() const { return k_; }
+  const SparseMatrix& mass() const { return m_; }
+  double rayleigh_mass() const { return b1_; }
+  double rayleigh_stiffness() const { return b2_; }
+  // Degrees of freedom not fixed by a support, in order.
+  const std::vector<int>& free_dofs() const { return free_; }
+
+  // M g: gravity as consistent nodal forces.
+  const Eigen::VectorXd& gravity_load() const { return gravity_; }
+  // Consistent nodal forces of nodal pressures (linear along each wetted segment), added to f.
+  void add_pressure_load(std::span<const double> pressure, Eigen::VectorXd& f) const;
+  // Nodal forces on the interface nodes (conservative transfer), added to f.
+  void add_nodal_forces(std::span<const double> forces, Eigen::VectorXd& f) const;
+  // Eqs. 21-22: L_min / C_s with the dilatational wave speed C_s.
+  double stable_dt() const;
+
+ private:
+  const config::FemStructure& f_;
+  Mesh mesh_;
+  SparseMatrix k_, m_;
+  double b1_ = 0.0, b2_ = 0.0;
+  std::vector<int> free_;
+  Eigen::VectorXd gravity_;
+};
+
+}  // namespace mpsfem::fem

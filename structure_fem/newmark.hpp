@@ -1,0 +1,40 @@
+#pragma once
+// Newmark's average-acceleration scheme (beta = 1/4, gamma = 1/2; Eqs. 14-19) on the free
+// degrees of freedom. The effective stiffness of Eq. 17 is factorized by CHOLMOD once per step
+// size and reused.
+#include <Eigen/CholmodSupport>
+#include <memory>
+
+#include "structure_fem/model.hpp"
+
+namespace mpsfem::fem {
+
+class Newmark {
+ public:
+  explicit Newmark(const Model& model);
+  // Advances by dt under the load F at the end of the step (full-size vector).
+  void step(double dt, const Eigen::VectorXd& load);
+
+  // Full-size displacement, velocity and acceleration (zero on fixed degrees of freedom).
+  Eigen::VectorXd displacement() const { return expand(y_); }
+  Eigen::VectorXd velocity() const { return expand(v_); }
+  Eigen::VectorXd acceleration() const { return expand(a_); }
+  // Kinetic plus strain energy.
+  double energy() const;
+
+ private:
+  Eigen::VectorXd restrict(const Eigen::VectorXd& full) const;
+  Eigen::VectorXd expand(const Eigen::VectorXd& reduced) const;
+
+  const Model& model_;
+  SparseMatrix k_, m_, c_;  // on the free degrees of freedom
+  Eigen::CholmodDecomposition<SparseMatrix> effective_;
+  double factored_dt_ = 0.0;
+  Eigen::VectorXd y_, v_, a_, rhs_;
+  bool started_ = false;
+};
+
+// Solves the static problem K y = F; throws UserError when supports leave K singular.
+Eigen::VectorXd solve_static(const Model& model, const Eigen::VectorXd& load);
+
+}  // namespace mpsfem::fem
