@@ -201,7 +201,12 @@ int fem_main(int argc, char** argv) {
   if (analysis != "transient" && analysis != "coupled")
     throw UserError("--analysis takes static or transient, not '" + analysis + "'");
 
-  fem::Newmark newmark(model);
+  VectorXd v0 = VectorXd::Zero(mesh.dofs());  // the body's initial velocity, for every node
+  for (int n = 0; n < mesh.nodes(); ++n) {
+    v0[n * mesh.dofs_per_node] = cfg.body().initial_velocity().x();
+    v0[n * mesh.dofs_per_node + 1] = cfg.body().initial_velocity().y();
+  }
+  fem::Newmark newmark(model, &v0);
   const int dpn = mesh.dofs_per_node, every = cfg.structure().fem().snapshot_every();
   const int series_every = cfg.structure().series_every();
   VectorXd load = prescribed;

@@ -21,12 +21,13 @@ SparseMatrix restrict_matrix(const SparseMatrix& a, const std::vector<int>& free
 
 }  // namespace
 
-Newmark::Newmark(const Model& model) : model_(model) {
+Newmark::Newmark(const Model& model, const Eigen::VectorXd* initial_velocity) : model_(model) {
   const int n = model.mesh().dofs();
   k_ = restrict_matrix(model.stiffness(), model.free_dofs(), n);
   m_ = restrict_matrix(model.mass(), model.free_dofs(), n);
   c_ = model.rayleigh_mass() * m_ + model.rayleigh_stiffness() * k_;  // Eq. 13
   y_ = v_ = a_ = Eigen::VectorXd::Zero(k_.rows());
+  if (initial_velocity) v_ = restrict(*initial_velocity);
 }
 
 Eigen::VectorXd Newmark::restrict(const Eigen::VectorXd& full) const {

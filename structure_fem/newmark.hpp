@@ -11,7 +11,8 @@ namespace mpsfem::fem {
 
 class Newmark {
  public:
-  explicit Newmark(const Model& model);
+  // Starts at rest, or with the given full-size initial velocity.
+  explicit Newmark(const Model& model, const Eigen::VectorXd* initial_velocity = nullptr);
   // Advances by dt under the load F at the end of the step (full-size vector).
   void step(double dt, const Eigen::VectorXd& load);
 

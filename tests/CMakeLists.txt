@@ -5,7 +5,7 @@ target_link_libraries(hydrostatic_fluid PRIVATE mpsfem_adapter)
 
 function(mpsfem_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE GTest::gtest_main mpsfem_scheme mpsfem_adapter mpsfem_rigid mpsfem_mps)
+  target_link_libraries(${name} PRIVATE GTest::gtest_main mpsfem_scheme mpsfem_adapter mpsfem_rigid mpsfem_mps mpsfem_fem)
   target_compile_definitions(${name} PRIVATE
     MPSFEM_BIN_DIR="${CMAKE_BINARY_DIR}/bin" MPSFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # ctest runs two tests at a time on two cores: one OpenMP thread each.
@@ -19,6 +19,7 @@ mpsfem_test(test_rigid_body structure_rigid/test_rigid_body.cpp)
 mpsfem_test(test_mps_operators fluid_mps/test_operators.cpp)
 mpsfem_test(test_hydrostatic fluid_mps/test_hydrostatic.cpp)
 mpsfem_test(test_dam_break fluid_mps/test_dam_break.cpp)
+mpsfem_test(test_fem structure_fem/test_fem.cpp)
 mpsfem_test(test_coupled_standin integration/test_coupled_standin.cpp)
 add_dependencies(test_coupled_standin coupler structure_rigid hydrostatic_fluid)
 

@@ -1,0 +1,196 @@
+// structure_fem against beam and ring theory (../shared/reference/README.md) and exact
+// properties of Newmark's average-acceleration scheme.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "common/error.hpp"
+#include "structure_fem/modal.hpp"
+#include "structure_fem/newmark.hpp"
+
+namespace {
+
+using namespace mpsfem;
+using config::FemStructure;
+using Eigen::VectorXd;
+
+constexpr double kE = 2e11, kRho = 7800, kL = 1.0, kT = 0.05, kP = 1000.0;
+
+config::Case cantilever(FemStructure::Element element, int elements, int layers) {
+  config::Case c;
+  auto* f = c.mutable_structure()->mutable_fem();
+  f->set_element(element);
+  f->set_plane_model(FemStructure::PLANE_STRESS);
+  f->set_youngs_modulus(kE);
+  f->set_poisson_ratio(0.3);
+  f->set_density(kRho);
+  f->set_thickness(kT);
+  f->set_elements(elements);
+  f->set_layers(layers);
+  f->mutable_beam()->mutable_root();
+  f->mutable_beam()->set_length(kL);
+  f->mutable_beam()->mutable_tip_load()->set_y(-kP);
+  return c;
+}
+
+double tip_deflection(const fem::Model& model, const VectorXd& u) {
+  double dy = 0.0;
+  for (int n : model.mesh().tip_nodes)
+    dy += u[n * model.mesh().dofs_per_node + 1] / model.mesh().tip_nodes.size();
+  return dy;
+}
+
+VectorXd tip_load(const fem::Model& model, double py) {
+  VectorXd f = VectorXd::Zero(model.mesh().dofs());
+  for (int n : model.mesh().tip_nodes)
+    f[n * model.mesh().dofs_per_node + 1] = py / model.mesh().tip_nodes.size();
+  return f;
+}
+
+const double kInertia = kT * kT * kT / 12.0;
+const double kTipTheory = -kP * kL * kL * kL / (3.0 * kE * kInertia);
+
+TEST(Cantilever, FrameTipDeflection) {
+  const fem::Model model(cantilever(FemStructure::FRAME, 10, 1));
+  const double dy = tip_deflection(model, fem::solve_static(model, tip_load(model, -kP)));
+  EXPECT_NEAR(dy, kTipTheory, 0.005 * std::fabs(kTipTheory));
+}
+
+TEST(Cantilever, PlaneElementTipDeflectionWithFourLayers) {
+  const fem::Model model(cantilever(FemStructure::PLANE, 40, 4));
+  const double dy = tip_deflection(model, fem::solve_static(model, tip_load(model, -kP)));
+  EXPECT_NEAR(dy, kTipTheory, 0.02 * std::fabs(kTipTheory));
+}
+
+TEST(Cantilever, FirstBendingFrequency) {
+  const fem::Model model(cantilever(FemStructure::FRAME, 20, 1));
+  const fem::Modes modes = fem::natural_modes(model, 3);
+  const double theory = 1.87510 * 1.87510 / (2 * std::numbers::pi) *
+                        std::sqrt(kE * kInertia / (kRho * kT * std::pow(kL, 4)));
+  EXPECT_EQ(modes.rigid_body_modes, 0);
+  EXPECT_NEAR(modes.frequencies[0], theory, 0.01 * theory);
+}
+
+TEST(Cantilever, StaticAnalysisOfAFreeStructureIsRefused) {
+  config::Case c = cantilever(FemStructure::FRAME, 10, 1);
+  c.mutable_structure()->mutable_fem()->clear_beam();
+  c.mutable_structure()->mutable_fem()->mutable_ring();
+  c.mutable_body()->mutable_circle()->set_radius(0.055);
+  c.mutable_body()->mutable_circle()->mutable_center();
+  const fem::Model model(c);
+  EXPECT_THROW(fem::solve_static(model, VectorXd::Ones(model.mesh().dofs())), UserError);
+}
+
+config::Case shell(FemStructure::Element element, double E) {
+  config::Case c;
+  auto* f = c.mutable_structure()->mutable_fem();
+  f->set_element(element);
+  f->set_youngs_modulus(E);
+  f->set_poisson_ratio(0.34);
+  f->set_density(7000);
+  f->set_thickness(0.002);
+  f->set_elements(100);
+  f->mutable_ring();
+  c.mutable_body()->mutable_circle()->set_radius(0.055);
+  c.mutable_body()->mutable_circle()->mutable_center();
+  return c;
+}
+
+// Plane strain (E / (1 - nu^2)) in-plane ring frequencies of the reference table.
+struct RingCase {
+  FemStructure::Element element;
+  double E, n2, n3, n4;
+};
+
+class FreeRing : public ::testing::TestWithParam<RingCase> {};
+
+TEST_P(FreeRing, BendingFrequenciesAndThreeZeroModes) {
+  const RingCase rc = GetParam();
+  const fem::Model model(shell(rc.element, rc.E));
+  const fem::Modes modes = fem::natural_modes(model, 9);
+  ASSERT_EQ(modes.rigid_body_modes, 3);
+  // Each bending mode n comes as a pair (cos and sin n theta).
+  const double expected[3] = {rc.n2, rc.n3, rc.n4};
+  for (int n = 0; n < 3; ++n)
+    for (int k = 0; k < 2; ++k)
+      EXPECT_NEAR(modes.frequencies[3 + 2 * n + k], expected[n], 0.02 * expected[n])
+          << "n = " << n + 2;
+}
+
+INSTANTIATE_TEST_SUITE_P(BothFamilies, FreeRing,
+                         ::testing::Values(RingCase{FemStructure::FRAME, 1e9, 33.98, 96.12, 184.30},
+                                           RingCase{FemStructure::PLANE, 1e9, 33.98, 96.12, 184.30},
+                                           RingCase{FemStructure::FRAME, 1e8, 10.75, 30.40, 58.28},
+                                           RingCase{FemStructure::PLANE, 1e8, 10.75, 30.40,
+                                                    58.28}));
+
+TEST(Newmark, UndampedFreeVibrationConservesEnergy) {
+  const fem::Model model(cantilever(FemStructure::FRAME, 20, 1));
+  fem::Newmark nm(model);
+  const double dt = 1e-4;
+  for (int i = 0; i < 50; ++i) nm.step(dt, tip_load(model, -kP));
+  const VectorXd zero = VectorXd::Zero(model.mesh().dofs());
+  nm.step(dt, zero);
+  const double e0 = nm.energy();
+  ASSERT_GT(e0, 0.0);
+  for (int i = 0; i < 1000; ++i) nm.step(dt, zero);
+  EXPECT_LT(std::fabs(nm.energy() - e0) / e0, 1e-6);
+}
+
+TEST(Newmark, FreeBodyFallsExactlyUnderGravity) {
+  config::Case c = shell(FemStructure::FRAME, 1e9);
+  c.mutable_gravity()->set_y(-9.81);
+  const fem::Model model(c);
+  fem::Newmark nm(model);
+  const double dt = 2e-4;
+  for (int i = 0; i < 500; ++i) nm.step(dt, model.gravity_load());
+  const double t = 500 * dt, expected = -0.5 * 9.81 * t * t;
+  const VectorXd u = nm.displacement();
+  for (int n = 0; n < model.mesh().nodes(); ++n) {
+    EXPECT_NEAR(u[3 * n + 1], expected, 1e-9 * std::fabs(expected));
+    EXPECT_NEAR(u[3 * n], 0.0, 1e-9 * std::fabs(expected));
+  }
+}
+
+TEST(Newmark, RayleighDampingGivesTheTargetDecay) {
+  config::Case c = cantilever(FemStructure::FRAME, 20, 1);
+  const fem::Modes modes = fem::natural_modes(fem::Model(c), 2);
+  auto* f = c.mutable_structure()->mutable_fem();
+  const double zeta = 0.02;
+  f->set_damping_ratio_1(zeta);
+  f->set_damping_frequency_1(modes.frequencies[0]);
+  f->set_damping_ratio_2(zeta);
+  f->set_damping_frequency_2(modes.frequencies[1]);
+  const fem::Model model(c);
+  // Start from the static deflection (nearly the first mode) and let go.
+  fem::Newmark nm(model);
+  const double period = 1.0 / modes.frequencies[0], dt = period / 400.0;
+  for (int i = 0; i < 4000; ++i) nm.step(dt, tip_load(model, -kP));  // settles by damping
+  const VectorXd zero = VectorXd::Zero(model.mesh().dofs());
+  std::vector<double> peaks;
+  double prev = 0.0, prev2 = 0.0;
+  for (int i = 0; i < 4000; ++i) {
+    nm.step(dt, zero);
+    const double y = -tip_deflection(model, nm.displacement());
+    if (i > 2 && prev > prev2 && prev > y && prev > 0) peaks.push_back(prev);
+    prev2 = prev;
+    prev = y;
+  }
+  ASSERT_GE(peaks.size(), 6u);
+  // Log decrement over five cycles: delta = 2 pi zeta / sqrt(1 - zeta^2).
+  const double delta = std::log(peaks[1] / peaks[6]) / 5.0;
+  const double measured =
+      delta / std::sqrt(4 * std::numbers::pi * std::numbers::pi + delta * delta);
+  EXPECT_NEAR(measured, zeta, 0.02 * zeta);
+}
+
+TEST(StableStep, MatchesTheDilatationalWaveSpeed) {
+  const fem::Model model(shell(FemStructure::FRAME, 1e9));
+  const double cs = std::sqrt(1e9 * (1 - 0.34) / (7000 * (1 + 0.34) * (1 - 2 * 0.34)));
+  const double edge = 2 * 0.054 * std::sin(std::numbers::pi / 100);
+  EXPECT_NEAR(model.stable_dt(), edge / cs, 1e-12);
+  EXPECT_NEAR(model.stable_dt(), 7.2e-6, 0.3e-6);  // the "about 7e-6 s"
+}
+
+}  // namespace
