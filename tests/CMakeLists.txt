@@ -22,6 +22,8 @@ mpsfem_test(test_dam_break fluid_mps/test_dam_break.cpp)
 mpsfem_test(test_fem structure_fem/test_fem.cpp)
 mpsfem_test(test_coupled_standin integration/test_coupled_standin.cpp)
 add_dependencies(test_coupled_standin coupler structure_rigid hydrostatic_fluid)
+mpsfem_test(test_water_entry integration/test_water_entry.cpp)
+add_dependencies(test_water_entry coupler structure_rigid structure_fem fluid_mps)
 
 add_test(NAME run_script_reports_failed_process
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/run_script_fault.sh ${CMAKE_BINARY_DIR})

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <numbers>
 
+#include "tests/support/coupled_run.hpp"
 #include "tests/support/csv.hpp"
 #include "tests/support/process.hpp"
 
@@ -13,31 +14,14 @@ namespace {
 
 using mpsfem::testing::Process;
 
-const std::string kBin = MPSFEM_BIN_DIR;
 const std::string kCases = std::string(MPSFEM_SOURCE_DIR) + "/tests/cases/";
 constexpr double kRho = 1000.0, kG = 9.81, kR = 0.055;
 
-struct CoupledRun {
-  std::string out, endpoint;
-  std::unique_ptr<Process> coupler, structure, fluid;
-};
+using mpsfem::testing::CoupledRun;
 
 CoupledRun launch(const std::string& case_name) {
-  CoupledRun r;
-  r.out = ::testing::TempDir() + "/" + case_name + "_" + std::to_string(::getpid());
-  std::filesystem::create_directories(r.out);
-  r.endpoint = "ipc://" + r.out + "/coupler.sock";
-  const std::string c = kCases + case_name + ".case";
-  auto start = [&](const std::string& exe) {
-    return std::make_unique<Process>(
-        std::vector<std::string>{kBin + "/" + exe, "--case", c, "--output", r.out, "--endpoint",
-                                 r.endpoint},
-        r.out + "/" + exe + ".log");
-  };
-  r.coupler = start("coupler");
-  r.structure = start("structure_rigid");
-  r.fluid = start("hydrostatic_fluid");
-  return r;
+  return mpsfem::testing::launch(kCases + case_name + ".case", "hydrostatic_fluid",
+                                 "structure_rigid", case_name);
 }
 
 void expect_success(CoupledRun& r) {

@@ -1,0 +1,90 @@
+// Water entry of the paper's cylinder through the three processes, at the coarse resolution of
+// the test suite (l0 = 8 mm): fluid_mps with structure_rigid, and with structure_fem.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "tests/support/coupled_run.hpp"
+#include "tests/support/csv.hpp"
+
+namespace {
+
+using mpsfem::testing::Columns;
+using mpsfem::testing::read_csv;
+
+const std::string kCases = std::string(MPSFEM_SOURCE_DIR) + "/cases/";
+constexpr double kRho = 1000.0, kR = 0.055, kV0 = 2.955;
+
+struct Result {
+  Columns structure, coupler;
+};
+
+Result run(const std::string& name, const std::string& structure) {
+  auto r = mpsfem::testing::launch(kCases + name + ".case", "fluid_mps", structure, name);
+  EXPECT_EQ(r.coupler->wait(300), 0) << r.coupler->log();
+  EXPECT_EQ(r.fluid->wait(10), 0) << r.fluid->log();
+  EXPECT_EQ(r.structure->wait(10), 0) << r.structure->log();
+  return {read_csv(r.out + "/structure_series.csv"), read_csv(r.out + "/coupler_series.csv")};
+}
+
+// Momentum theory: (m + m_a(s)) V = m V0, with the added mass of a half-width c, m_a = rho pi c^2 /
+// 2, c^2 = 4 R s (Wagner, an upper bound of the wetted width) or 2 R s - s^2 (von Karman, a lower
+// one).
+double momentum_speed(double m, double s, bool wagner) {
+  const double c2 = wagner ? 4.0 * kR * s : 2.0 * kR * s - s * s;
+  return m * kV0 / (m + kRho * std::numbers::pi / 2.0 * c2);
+}
+
+void expect_between_momentum_bounds(const Columns& s, double mass) {
+  const auto& pen = s.at("penetration");
+  const auto& vy = s.at("vy");
+  int checked = 0;
+  for (std::size_t i = 0; i < pen.size(); ++i) {
+    const double depth = pen[i] / (2 * kR);
+    if (depth < 0.25 || depth > 0.5) continue;
+    ++checked;
+    EXPECT_GT(-vy[i], momentum_speed(mass, pen[i], true)) << "s/D = " << depth;
+    EXPECT_LT(-vy[i], momentum_speed(mass, pen[i], false)) << "s/D = " << depth;
+  }
+  EXPECT_GT(checked, 5);
+}
+
+void expect_forces_balance(const Columns& c) {
+  double worst = 0.0;
+  for (std::size_t i = 0; i < c.at("mismatch").size(); ++i)
+    if (std::fabs(c.at("fy_fluid")[i]) > 10.0) worst = std::max(worst, c.at("mismatch")[i]);
+  EXPECT_LT(worst, 0.01);  // KFBI (Eq. 26) loses under 1% of the fluid's force
+}
+
+TEST(WaterEntryRigid, HalfBuoyantCylinderSlowsAsMomentumTheoryBrackets) {
+  const Result r = run("water_entry_rigid_half_buoyant_coarse", "structure_rigid");
+  expect_between_momentum_bounds(r.structure, 4.752);
+  expect_forces_balance(r.coupler);
+  // The slam is resolved in time: several coupling steps above half the peak force.
+  const auto& cd = r.structure.at("cd");
+  const double peak = *std::max_element(cd.begin(), cd.end());
+  EXPECT_GT(peak, std::numbers::pi);  // at least von Karman's value
+  EXPECT_GE(std::count_if(cd.begin(), cd.end(), [&](double c) { return c > 0.5 * peak; }), 3);
+}
+
+TEST(WaterEntryRigid, NeutralBuoyantCylinderPenetratesDeeper) {
+  const Result r = run("water_entry_rigid_neutral_buoyant_coarse", "structure_rigid");
+  expect_between_momentum_bounds(r.structure, 9.503);
+  const Result half = run("water_entry_rigid_half_buoyant_coarse", "structure_rigid");
+  EXPECT_GT(r.structure.at("penetration").back(), half.structure.at("penetration").back());
+}
+
+TEST(WaterEntryElastic, ShellCompressesVerticallyAndWidensHorizontally) {
+  const Result r = run("water_entry_elastic_e1_frame_coarse", "structure_fem");
+  expect_forces_balance(r.coupler);
+  const auto& dv = r.structure.at("d_vertical");
+  const auto i = std::min_element(dv.begin(), dv.end()) - dv.begin();
+  EXPECT_LT(dv[i], 0.0);
+  EXPECT_GT(r.structure.at("d_horizontal")[i], 0.0);
+  EXPECT_GT(r.structure.at("penetration").back(), 0.02);
+  // The structure subcycles below its own limit (Eqs. 21-22) inside the fluid's step.
+  EXPECT_GT(r.coupler.at("subcycles").front(), 1.0);
+}
+
+}  // namespace

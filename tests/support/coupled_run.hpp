@@ -1,0 +1,37 @@
+#pragma once
+// Launches the coupler and two participants as real processes on a private ipc endpoint.
+#include <unistd.h>
+
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "tests/support/process.hpp"
+
+namespace mpsfem::testing {
+
+struct CoupledRun {
+  std::string out;
+  std::unique_ptr<Process> coupler, fluid, structure;
+};
+
+inline CoupledRun launch(const std::string& case_file, const std::string& fluid,
+                         const std::string& structure, const std::string& tag) {
+  const std::string bin = MPSFEM_BIN_DIR;
+  CoupledRun r;
+  r.out = ::testing::TempDir() + "/" + tag + "_" + std::to_string(::getpid());
+  std::filesystem::create_directories(r.out);
+  const std::string endpoint = "ipc://" + r.out + "/coupler.sock";
+  auto start = [&](const std::string& exe) {
+    return std::make_unique<Process>(
+        std::vector<std::string>{bin + "/" + exe, "--case", case_file, "--output", r.out,
+                                 "--endpoint", endpoint},
+        r.out + "/" + exe + ".log");
+  };
+  r.coupler = start("coupler");
+  r.fluid = start(fluid);
+  r.structure = start(structure);
+  return r;
+}
+
+}  // namespace mpsfem::testing
