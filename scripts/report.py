@@ -1,0 +1,119 @@
+"""Figures and a Markdown summary of finished runs (see scripts/report)."""
+import csv
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+D = 0.11  # cylinder diameter of the paper's cases
+
+
+def series(path):
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    return {k: [float(r[k]) for r in rows] for k in rows[0]} if rows else {}
+
+
+def campbell_weynberg(s_over_d):
+    return 5.15 / (1 + 19 * s_over_d) + 0.55 * s_over_d
+
+
+def main(argv):
+    to = None
+    if "--to" in argv:
+        i = argv.index("--to")
+        to = argv[i + 1]
+        argv = argv[:i] + argv[i + 2:]
+    runs = [a for a in argv if os.path.isdir(a)]
+    if not runs:
+        sys.exit("scripts/report: give one or more output folders of finished runs")
+    to = to or runs[0]
+    os.makedirs(to, exist_ok=True)
+    data = {os.path.basename(os.path.normpath(r)): r for r in runs}
+    lines = ["# Report", ""]
+
+    entry = {n: series(os.path.join(r, "structure_series.csv")) for n, r in data.items()
+             if os.path.exists(os.path.join(r, "structure_series.csv"))}
+    entry = {n: s for n, s in entry.items() if "penetration" in s}
+    if entry:
+        fig, ax = plt.subplots(figsize=(6, 4))
+        for n, s in entry.items():
+            ax.plot(s["t"], s["penetration"], label=n)
+        ax.set_xlabel("t after the start of the run (s)")
+        ax.set_ylabel("penetration (m)")
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        fig.savefig(os.path.join(to, "penetration.png"), dpi=90)
+        lines += ["## Penetration depth", "", "![penetration](penetration.png)", ""]
+
+        fig, ax = plt.subplots(figsize=(6, 4))
+        # Normalized with the body's current speed V(t) rather than V0, so that a decelerating
+        # body compares with the constant-speed references.
+        for n, s in entry.items():
+            v0 = abs(s["vy"][0])
+            cs = [c * (v0 / v) ** 2 if abs(v) > 1e-3 else 0.0 for c, v in zip(s["cd"], s["vy"])]
+            ax.plot([p / D for p in s["penetration"]], cs, label=n, lw=0.8)
+        x = [i / 200 for i in range(0, 101)]
+        ax.plot(x, [math.pi * (1 - 2 * v) for v in x], "k--", label="von Karman")
+        ax.plot(x, [campbell_weynberg(v) for v in x], "k:", label="Campbell & Weynberg")
+        ax.axhline(2 * math.pi, color="gray", lw=0.8, label="Wagner, s -> 0")
+        ax.set_xlim(0, 0.5)
+        ax.set_ylim(0, 10)
+        ax.set_xlabel("s / D")
+        ax.set_ylabel("Cs = F / (0.5 rho V(t)^2 D)")
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        fig.savefig(os.path.join(to, "force_coefficient.png"), dpi=90)
+        lines += ["## Slamming force coefficient", "", "![force coefficient](force_coefficient.png)", "",
+                  "| run | peak Cs (with V0) | s/D at peak | final penetration (m) |", "|---|---|---|---|"]
+        for n, s in entry.items():
+            k = max(range(len(s["cd"])), key=lambda i: s["cd"][i])
+            lines.append(f"| {n} | {s['cd'][k]:.2f} | {s['penetration'][k] / D:.3f} | {s['penetration'][-1]:.4f} |")
+        lines.append("")
+
+    rings = {n: s for n, s in entry.items() if "d_vertical" in s}
+    if rings:
+        fig, ax = plt.subplots(figsize=(6, 4))
+        for n, s in rings.items():
+            ax.plot(s["t"], [1e3 * v for v in s["d_vertical"]], label=n + " vertical")
+            ax.plot(s["t"], [1e3 * v for v in s["d_horizontal"]], "--", label=n + " horizontal")
+        ax.set_xlabel("t (s)")
+        ax.set_ylabel("change of diameter (mm)")
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        fig.savefig(os.path.join(to, "diameters.png"), dpi=90)
+        lines += ["## Shell diameters", "", "![diameters](diameters.png)", ""]
+
+    fronts = {n: series(os.path.join(r, "fluid_series.csv")) for n, r in data.items()
+              if os.path.exists(os.path.join(r, "fluid_series.csv"))}
+    fronts = {n: s for n, s in fronts.items() if "front_x" in s}
+    if fronts:
+        ref = os.path.join(os.path.dirname(__file__), "..", "..", "shared", "reference",
+                           "dam_break_koshizuka_oka_1996.csv")
+        fig, ax = plt.subplots(figsize=(6, 4))
+        L = 0.146
+        for n, s in fronts.items():
+            ax.plot([t * math.sqrt(2 * 9.81 / L) for t in s["t"]], [x / L for x in s["front_x"]], label=n)
+        if os.path.exists(ref):
+            with open(ref) as f:
+                pts = [tuple(map(float, l.split(","))) for l in f if l[0].isdigit()]
+            ax.plot([p[0] for p in pts], [p[1] for p in pts], "ko", label="Koshizuka & Oka 1996")
+        ax.set_xlim(0, 3.2)
+        ax.set_xlabel("T = t sqrt(2 g / L)")
+        ax.set_ylabel("Z = x / L")
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        fig.savefig(os.path.join(to, "surge_front.png"), dpi=90)
+        lines += ["## Dam-break surge front", "", "![surge front](surge_front.png)", ""]
+
+    with open(os.path.join(to, "report.md"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    print(f"scripts/report: wrote {os.path.join(to, 'report.md')}")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
