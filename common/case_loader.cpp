@@ -198,7 +198,12 @@ void check_fem(const Checker& c, const Section& fem, bool has_body) {
                         "damping_ratio_2", "damping_frequency_2", "fixed_dt"})
     c.non_negative(fem, f);
   c.range(fem, "snapshot_every", 1, 1e9, true, "must be at least 1");
+  c.range(fem, "newton_tolerance", 0.0, 1.0, false, "must lie in (0, 1)");
+  c.range(fem, "newton_max_iterations", 1, 1e6, true, "must be at least 1");
+  c.range(fem, "load_steps", 1, 1e6, true, "must be at least 1");
   const auto& f = static_cast<const config::FemStructure&>(*fem.msg);
+  if (f.corotational() && f.element() != config::FemStructure::FRAME)
+    c.fail(fem.line, fem.path + ".corotational", "is implemented for FRAME elements only");
   if (f.has_ring() == f.has_beam()) c.fail(fem.line, fem.path, "needs exactly one geometry: ring {} or beam {...}");
   if (f.has_ring()) {
     if (!has_body) c.fail(fem.line, fem.path + ".ring", "needs body.circle for its outer radius");

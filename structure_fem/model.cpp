@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "structure_fem/corotational.hpp"
 #include "structure_fem/elements.hpp"
 
 namespace mpsfem::fem {
@@ -14,6 +15,7 @@ Model::Model(const config::Case& cfg) : f_(cfg.structure().fem()), mesh_(build_m
   const Material frame_mat{strain ? f_.youngs_modulus() / (1 - nu * nu) : f_.youngs_modulus(), nu,
                            f_.density(), strain};
   const Material plane_mat{f_.youngs_modulus(), nu, f_.density(), strain};
+  frame_modulus_ = frame_mat.E;
   const int ndof = mesh_.dofs();
   std::vector<Eigen::Triplet<double>> kt, mt;
   auto scatter = [&](const auto& ke, const auto& me, const int* dofs, int n) {
@@ -97,6 +99,18 @@ void Model::add_nodal_forces(std::span<const double> forces, Eigen::VectorXd& f)
     f[mesh_.interface[k] * dpn] += forces[2 * k];
     f[mesh_.interface[k] * dpn + 1] += forces[2 * k + 1];
   }
+}
+
+void Model::internal_force(const Eigen::VectorXd& y, Eigen::VectorXd& force,
+                           SparseMatrix* tangent) const {
+  if (!corotational()) {
+    force = k_ * y;
+    if (tangent) *tangent = k_;
+    return;
+  }
+  const double t = f_.thickness();
+  corotational_frames(mesh_, {frame_modulus_ * t, frame_modulus_ * t * t * t / 12.0}, y, force,
+                      tangent);
 }
 
 double Model::stable_dt() const {

@@ -34,6 +34,15 @@ class Model {
   // Eqs. 21-22: L_min / C_s with the dilatational wave speed C_s.
   double stable_dt() const;
 
+  // Internal forces at displacement y and, when asked, their tangent: K y and K for the linear
+  // model, the co-rotational frames otherwise.
+  bool corotational() const { return f_.corotational(); }
+  void internal_force(const Eigen::VectorXd& y, Eigen::VectorXd& force,
+                      SparseMatrix* tangent) const;
+  double newton_tolerance() const { return f_.newton_tolerance(); }
+  int newton_max_iterations() const { return f_.newton_max_iterations(); }
+  int load_steps() const { return f_.load_steps(); }
+
  private:
   const config::FemStructure& f_;
   Mesh mesh_;
@@ -41,6 +50,7 @@ class Model {
   double b1_ = 0.0, b2_ = 0.0;
   std::vector<int> free_;
   Eigen::VectorXd gravity_;
+  double frame_modulus_ = 0.0;  // E, or E / (1 - nu^2) in plane strain
 };
 
 }  // namespace mpsfem::fem

@@ -1,5 +1,7 @@
 #include "structure_fem/newmark.hpp"
 
+#include <algorithm>
+
 #include "common/error.hpp"
 
 namespace mpsfem::fem {
@@ -51,9 +53,15 @@ void Newmark::step(double dt, const Eigen::VectorXd& load) {
   const double a6 = dt * (1.0 - gamma), a7 = gamma * dt;
   const Eigen::VectorXd f = restrict(load);
   if (!started_) {  // Eq. 12 at t = 0 with the first load: the initial acceleration
+    Eigen::VectorXd internal;
+    model_.internal_force(expand(y_), internal, nullptr);
     Eigen::CholmodDecomposition<SparseMatrix> mass(m_);
-    a_ = mass.solve(f - k_ * y_ - c_ * v_);
+    a_ = mass.solve(f - restrict(internal) - c_ * v_);
     started_ = true;
+  }
+  if (model_.corotational()) {
+    step_nonlinear(dt, f);
+    return;
   }
   if (dt != factored_dt_) {  // Eq. 17
     const SparseMatrix effective = k_ + a0 * m_ + a1 * c_;
@@ -70,6 +78,38 @@ void Newmark::step(double dt, const Eigen::VectorXd& load) {
   a_ = a_new;
 }
 
+void Newmark::step_nonlinear(double dt, const Eigen::VectorXd& f) {
+  // Eqs. 14-15 with the internal force f(y) in place of K y: Newton on the residual
+  // r(y) = F - M a(y) - C v(y) - f(y), Jacobian K_t + a0 M + a1 C.
+  constexpr double beta = 0.25, gamma = 0.5;
+  const double a0 = 1.0 / (beta * dt * dt), a1 = gamma / (beta * dt), a2 = 1.0 / (beta * dt);
+  const double a3 = 1.0 / (2.0 * beta) - 1.0, a6 = dt * (1.0 - gamma), a7 = gamma * dt;
+  Eigen::VectorXd y = y_, a, v, internal;
+  SparseMatrix tangent;
+  for (int it = 0;; ++it) {
+    a = a0 * (y - y_) - a2 * v_ - a3 * a_;
+    v = v_ + a6 * a_ + a7 * a;
+    model_.internal_force(expand(y), internal, &tangent);
+    const Eigen::VectorXd fi = restrict(internal);
+    const Eigen::VectorXd r = f - m_ * a - c_ * v - fi;
+    const double scale = std::max({f.norm(), fi.norm(), (m_ * a).norm(), 1e-30});
+    if (r.norm() <= model_.newton_tolerance() * scale) break;
+    if (it == model_.newton_max_iterations())
+      throw UserError(
+          "structure: Newton iterations of the co-rotational step did not converge (residual " +
+          std::to_string(r.norm() / scale) + ")");
+    const SparseMatrix jacobian =
+        restrict_matrix(tangent, model_.free_dofs(), model_.mesh().dofs()) + a0 * m_ + a1 * c_;
+    effective_.compute(jacobian);
+    if (effective_.info() != Eigen::Success)
+      throw UserError("structure: co-rotational tangent is not positive definite");
+    y += effective_.solve(r);
+  }
+  factored_dt_ = 0.0;  // the factorization now holds a tangent
+  y_ = y;
+  v_ = v;
+  a_ = a;
+}
 double Newmark::energy() const {
   return 0.5 * v_.dot(m_ * v_) + 0.5 * y_.dot(k_ * y_);
 }
@@ -79,15 +119,34 @@ Eigen::VectorXd solve_static(const Model& model, const Eigen::VectorXd& load) {
   if (model.mesh().fixed_dofs.empty())
     throw UserError(
         "static analysis needs supports: the stiffness of a free structure is singular");
-  const SparseMatrix k = restrict_matrix(model.stiffness(), model.free_dofs(), n);
-  Eigen::CholmodDecomposition<SparseMatrix> chol(k);
-  if (chol.info() != Eigen::Success)
-    throw UserError("static analysis: the stiffness matrix is singular");
-  Eigen::VectorXd r(model.free_dofs().size());
-  for (std::size_t i = 0; i < model.free_dofs().size(); ++i) r[i] = load[model.free_dofs()[i]];
-  const Eigen::VectorXd y = chol.solve(r);
-  Eigen::VectorXd full = Eigen::VectorXd::Zero(n);
-  for (std::size_t i = 0; i < model.free_dofs().size(); ++i) full[model.free_dofs()[i]] = y[i];
+  const std::vector<int>& free = model.free_dofs();
+  auto restrict_vector = [&](const Eigen::VectorXd& full) {
+    Eigen::VectorXd r(free.size());
+    for (std::size_t i = 0; i < free.size(); ++i) r[i] = full[free[i]];
+    return r;
+  };
+  Eigen::VectorXd full = Eigen::VectorXd::Zero(n), internal;
+  SparseMatrix tangent;
+  Eigen::CholmodDecomposition<SparseMatrix> chol;
+  // The linear model in one solve; the co-rotational one by load increments, Newton in each.
+  const int increments = model.corotational() ? model.load_steps() : 1;
+  for (int inc = 1; inc <= increments; ++inc) {
+    const Eigen::VectorXd f = restrict_vector(load) * (static_cast<double>(inc) / increments);
+    for (int it = 0;; ++it) {
+      model.internal_force(full, internal, &tangent);
+      const Eigen::VectorXd r = f - restrict_vector(internal);
+      if (it > 0 && r.norm() <= model.newton_tolerance() * std::max(f.norm(), 1e-30)) break;
+      if (it > model.newton_max_iterations())
+        throw UserError("static analysis: Newton iterations did not converge at load step " +
+                        std::to_string(inc));
+      chol.compute(restrict_matrix(tangent, free, n));
+      if (chol.info() != Eigen::Success)
+        throw UserError("static analysis: the stiffness matrix is singular");
+      const Eigen::VectorXd dy = chol.solve(r);
+      for (std::size_t i = 0; i < free.size(); ++i) full[free[i]] += dy[i];
+      if (!model.corotational()) break;
+    }
+  }
   return full;
 }
 

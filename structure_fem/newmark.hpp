@@ -24,6 +24,7 @@ class Newmark {
   double energy() const;
 
  private:
+  void step_nonlinear(double dt, const Eigen::VectorXd& load);
   Eigen::VectorXd restrict(const Eigen::VectorXd& full) const;
   Eigen::VectorXd expand(const Eigen::VectorXd& reduced) const;
 

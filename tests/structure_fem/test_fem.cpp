@@ -194,3 +194,83 @@ TEST(StableStep, MatchesTheDilatationalWaveSpeed) {
 }
 
 }  // namespace
+
+namespace {
+
+using namespace mpsfem;
+using config::FemStructure;
+
+config::Case corotational_cantilever() {
+  config::Case c;
+  auto* f = c.mutable_structure()->mutable_fem();
+  f->set_element(FemStructure::FRAME);
+  f->set_plane_model(FemStructure::PLANE_STRESS);
+  f->set_youngs_modulus(2e11);
+  f->set_density(7800);
+  f->set_thickness(0.05);
+  f->set_elements(20);
+  f->set_corotational(true);
+  f->set_load_steps(30);
+  f->mutable_beam()->mutable_root();
+  f->mutable_beam()->set_length(1.0);
+  return c;
+}
+
+TEST(Corotational, RigidRotationByNinetyDegreesHasNoStrain) {
+  const fem::Model model(corotational_cantilever());
+  const auto& m = model.mesh();
+  Eigen::VectorXd y(m.dofs());
+  for (int n = 0; n < m.nodes(); ++n) {  // rotate every node by +90 degrees about the root
+    y[3 * n] = -m.y[n] - m.x[n];
+    y[3 * n + 1] = m.x[n] - m.y[n];
+    y[3 * n + 2] = std::numbers::pi / 2;
+  }
+  Eigen::VectorXd f;
+  model.internal_force(y, f, nullptr);
+  EXPECT_LT(f.cwiseAbs().maxCoeff(), 1e-6);  // N, against element forces of order EA = 1e10
+}
+
+// Bisshopp & Drucker's elastica for a cantilever under a dead tip load, P L^2 / (E I) = alpha:
+// vertical and horizontal tip displacements over L (checked by a shooting solution).
+struct Elastica {
+  double alpha, vertical, horizontal;
+};
+
+class LargeDeflection : public ::testing::TestWithParam<Elastica> {};
+
+TEST_P(LargeDeflection, MatchesTheElastica) {
+  const Elastica e = GetParam();
+  const fem::Model model(corotational_cantilever());
+  const double EI = 2e11 * std::pow(0.05, 3) / 12.0, P = e.alpha * EI;  // L = 1
+  Eigen::VectorXd load = Eigen::VectorXd::Zero(model.mesh().dofs());
+  const int tip = model.mesh().tip_nodes[0];
+  load[3 * tip + 1] = -P;
+  const Eigen::VectorXd y = fem::solve_static(model, load);
+  EXPECT_NEAR(-y[3 * tip + 1], e.vertical, 0.02 * e.vertical);
+  EXPECT_NEAR(-y[3 * tip], e.horizontal, 0.02 * e.horizontal);
+  // The linear model predicts alpha / 3 and no shortening: visibly wrong here.
+  EXPECT_GT(e.alpha / 3.0 - e.vertical, 0.03);
+}
+
+INSTANTIATE_TEST_SUITE_P(BisshoppDrucker, LargeDeflection,
+                         ::testing::Values(Elastica{1.0, 0.30172, 0.05643},
+                                           Elastica{3.0, 0.60325, 0.25442}));
+
+TEST(Corotational, SmallVibrationMatchesTheLinearModel) {
+  config::Case c = corotational_cantilever();
+  const fem::Model nonlinear(c);
+  c.mutable_structure()->mutable_fem()->set_corotational(false);
+  const fem::Model linear(c);
+  fem::Newmark a(nonlinear), b(linear);
+  Eigen::VectorXd load = Eigen::VectorXd::Zero(linear.mesh().dofs());
+  load[3 * linear.mesh().tip_nodes[0] + 1] = -10.0;  // tip deflection ~1e-5 L
+  for (int i = 0; i < 200; ++i) {
+    a.step(1e-4, load);
+    b.step(1e-4, load);
+  }
+  const int tip = 3 * linear.mesh().tip_nodes[0] + 1;
+  EXPECT_NEAR(a.displacement()[tip], b.displacement()[tip],
+              1e-3 * std::fabs(b.displacement()[tip]));
+}
+
+}  // namespace
