@@ -14,12 +14,15 @@
 using namespace mpsfem;
 
 int main(int argc, char** argv) {
-  const std::string file = argc > 1 ? argv[1] : std::string(MPSFEM_SOURCE_DIR) + "/cases/dam_break.case";
+  const std::string file =
+      argc > 1 ? argv[1] : std::string(MPSFEM_SOURCE_DIR) + "/cases/dam_break.case";
   const int measured = argc > 2 ? std::atoi(argv[2]) : 40;
   const config::Case base = load_case(file);
   const double area = (base.fluid().water(0).upper().x() - base.fluid().water(0).lower().x()) *
                       (base.fluid().water(0).upper().y() - base.fluid().water(0).lower().y());
-  std::printf("| fluid particles | threads | us/particle/step | neighbours | PPE assembly | PPE solve | rest | PPE iterations |\n");
+  std::printf(
+      "| fluid particles | threads | us/particle/step | neighbours | PPE assembly | PPE solve | "
+      "rest | PPE iterations |\n");
   std::printf("|---|---|---|---|---|---|---|---|\n");
   for (double target : {5000.0, 20000.0, 80000.0}) {
     config::Case cfg = base;
@@ -27,7 +30,8 @@ int main(int argc, char** argv) {
     for (int threads : {1, 2}) {
       omp_set_num_threads(threads);
       mps::Solver solver(cfg, mps::build_scene(cfg, file));
-      const double fluid = static_cast<double>(solver.particles().size() - solver.particles().first_fluid);
+      const double fluid =
+          static_cast<double>(solver.particles().size() - solver.particles().first_fluid);
       // Warm-up: the column starts to fall and the pressure field forms.
       for (int s = 0; s < 20; ++s) solver.step(solver.stable_dt());
       mps::StepTimes sum;
@@ -44,8 +48,9 @@ int main(int argc, char** argv) {
         iterations += solver.ppe_stats().iterations;
       }
       const double per = 1e6 / (fluid * measured);
-      std::printf("| %.0f | %d | %.2f | %.2f | %.2f | %.2f | %.2f | %.0f |\n", fluid, threads, wall * per,
-                  sum.neighbors * per, sum.assembly * per, sum.solve * per, sum.rest * per, iterations / measured);
+      std::printf("| %.0f | %d | %.2f | %.2f | %.2f | %.2f | %.2f | %.0f |\n", fluid, threads,
+                  wall * per, sum.neighbors * per, sum.assembly * per, sum.solve * per,
+                  sum.rest * per, iterations / measured);
       std::fflush(stdout);
     }
   }

@@ -86,9 +86,12 @@ void Newmark::step_nonlinear(double dt, const Eigen::VectorXd& f) {
   const double a3 = 1.0 / (2.0 * beta) - 1.0, a6 = dt * (1.0 - gamma), a7 = gamma * dt;
   Eigen::VectorXd y = y_, a, v, internal;
   SparseMatrix tangent;
+  double first_work = 0.0;
+  bool converged = false;
   for (int it = 0;; ++it) {
     a = a0 * (y - y_) - a2 * v_ - a3 * a_;
     v = v_ + a6 * a_ + a7 * a;
+    if (converged) break;
     model_.internal_force(expand(y), internal, &tangent);
     const Eigen::VectorXd fi = restrict(internal);
     const Eigen::VectorXd r = f - m_ * a - c_ * v - fi;
@@ -103,7 +106,12 @@ void Newmark::step_nonlinear(double dt, const Eigen::VectorXd& f) {
     effective_.compute(jacobian);
     if (effective_.info() != Eigen::Success)
       throw UserError("structure: co-rotational tangent is not positive definite");
-    y += effective_.solve(r);
+    const Eigen::VectorXd dy = effective_.solve(r);
+    y += dy;
+    // Energy criterion as well: fine meshes reach the round-off floor of the residual first.
+    const double work = std::fabs(dy.dot(r));
+    if (it == 0) first_work = work;
+    converged = work <= model_.newton_tolerance() * model_.newton_tolerance() * first_work;
   }
   factored_dt_ = 0.0;  // the factorization now holds a tangent
   y_ = y;
