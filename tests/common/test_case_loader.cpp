@@ -21,7 +21,9 @@ fluid {
 )";
 
 std::string error_of(const std::string& text) {
-  const std::string path = ::testing::TempDir() + "/case_under_test.case";
+  // One file per test: ctest runs the tests of this suite in parallel processes.
+  const std::string path = ::testing::TempDir() + "/case_under_test_" +
+                           ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".case";
   std::ofstream(path) << text;
   try {
     mpsfem::load_case(path);
@@ -41,7 +43,7 @@ TEST(CaseLoader, AcceptsAValidCase) {
 
 TEST(CaseLoader, UnknownFieldNamesLineAndField) {
   const std::string e = error_of(replace(kGood, "l0: 0.01", "l0: 0.01\n  viscosity: 1"));
-  EXPECT_NE(e.find("case_under_test.case:7:"), std::string::npos) << e;
+  EXPECT_NE(e.find(".case:7:"), std::string::npos) << e;
   EXPECT_NE(e.find("viscosity"), std::string::npos) << e;
 }
 
