@@ -194,8 +194,9 @@ void check_fem(const Checker& c, const Section& fem, bool has_body) {
   c.require(fem, "elements");
   c.range(fem, "elements", 1, 1e7, true, "must be at least 1");
   c.range(fem, "layers", 1, 1e4, true, "must be at least 1");
-  for (const char* f : {"rayleigh_mass", "rayleigh_stiffness", "damping_ratio_1", "damping_frequency_1",
-                        "damping_ratio_2", "damping_frequency_2", "fixed_dt"})
+  for (const char* f :
+       {"rayleigh_mass", "rayleigh_stiffness", "damping_ratio_1", "damping_frequency_1",
+        "damping_ratio_2", "damping_frequency_2", "fixed_dt"})
     c.non_negative(fem, f);
   c.range(fem, "snapshot_every", 1, 1e9, true, "must be at least 1");
   c.range(fem, "newton_tolerance", 0.0, 1.0, false, "must lie in (0, 1)");
@@ -204,7 +205,8 @@ void check_fem(const Checker& c, const Section& fem, bool has_body) {
   const auto& f = static_cast<const config::FemStructure&>(*fem.msg);
   if (f.corotational() && f.element() != config::FemStructure::FRAME)
     c.fail(fem.line, fem.path + ".corotational", "is implemented for FRAME elements only");
-  if (f.has_ring() == f.has_beam()) c.fail(fem.line, fem.path, "needs exactly one geometry: ring {} or beam {...}");
+  if (f.has_ring() == f.has_beam())
+    c.fail(fem.line, fem.path, "needs exactly one geometry: ring {} or beam {...}");
   if (f.has_ring()) {
     if (!has_body) c.fail(fem.line, fem.path + ".ring", "needs body.circle for its outer radius");
     c.range(fem, "elements", 3, 1e7, true, "a ring needs at least 3 elements");

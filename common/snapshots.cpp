@@ -61,6 +61,11 @@ void Snapshots::write(const std::string& name, std::span<const int> values) {
   entries_.back().fields.emplace_back(name, true);
 }
 
+void Snapshots::write_cells(const std::string& name, std::span<const double> values) {
+  write_dataset(group_, name, H5T_NATIVE_DOUBLE, values.data(), values.size());
+  entries_.back().cell_fields.push_back(name);
+}
+
 void Snapshots::end() {
   H5Gclose(group_);
   group_ = -1;
@@ -104,6 +109,12 @@ void Snapshots::write_xdmf() const {
           name.c_str(), e.points, integer ? "Int" : "Float", integer ? 4 : 8, h5.c_str(),
           e.group.c_str(), name.c_str());
     }
+    for (const std::string& name : e.cell_fields)
+      std::fprintf(f,
+                   "<Attribute Name=\"%s\" Center=\"Cell\"><DataItem Dimensions=\"%zu\" "
+                   "NumberType=\"Float\" "
+                   "Precision=\"8\" Format=\"HDF\">%s:%s/%s</DataItem></Attribute>\n",
+                   name.c_str(), cells_, h5.c_str(), e.group.c_str(), name.c_str());
     std::fprintf(f, "</Grid>\n");
   }
   std::fprintf(f, "</Grid>\n</Domain>\n</Xdmf>\n");

@@ -26,6 +26,8 @@ class Snapshots {
   void begin(double time, std::size_t points);
   void write(const std::string& name, std::span<const double> values);
   void write(const std::string& name, std::span<const int> values);
+  // A field per cell (element) of the connectivity.
+  void write_cells(const std::string& name, std::span<const double> values);
   void end();
 
  private:
@@ -36,6 +38,7 @@ class Snapshots {
     std::string group;
     std::size_t points;
     std::vector<std::pair<std::string, bool>> fields;  // name, is_integer
+    std::vector<std::string> cell_fields;
   };
   std::string h5_path_, xdmf_path_, topology_;
   int nodes_per_cell_;

@@ -131,3 +131,63 @@ void quad_matrices(const double (&x)[4], const double (&y)[4], const Material& m
 }
 
 }  // namespace mpsfem::fem
+
+namespace mpsfem::fem {
+
+std::array<double, 2> frame_section_forces(double x1, double y1, double x2, double y2, double t,
+                                           const Material& mat,
+                                           const Eigen::Matrix<double, 6, 1>& d) {
+  const double L = std::hypot(x2 - x1, y2 - y1), c = (x2 - x1) / L, s = (y2 - y1) / L;
+  auto local = [&](int n, int k) {  // axial, transverse, rotation at node n
+    const double u = d[3 * n], v = d[3 * n + 1];
+    return k == 0 ? c * u + s * v : k == 1 ? -s * u + c * v : d[3 * n + 2];
+  };
+  const double EA = mat.E * t, EI = mat.E * t * t * t / 12.0;
+  const double N = EA / L * (local(1, 0) - local(0, 0));
+  // Curvature at mid-span of the cubic: (theta2 - theta1) / L.
+  const double M = EI / L * (local(1, 2) - local(0, 2));
+  return {N, M};
+}
+
+double quad_von_mises(const double (&x)[4], const double (&y)[4], const Material& mat,
+                      const Eigen::Matrix<double, 8, 1>& d) {
+  const double xi_n[4] = {-1, 1, 1, -1}, eta_n[4] = {-1, -1, 1, 1};
+  Eigen::Matrix2d J = Eigen::Matrix2d::Zero();
+  double dxi[4], deta[4];
+  for (int a = 0; a < 4; ++a) {
+    dxi[a] = 0.25 * xi_n[a];
+    deta[a] = 0.25 * eta_n[a];
+    J(0, 0) += dxi[a] * x[a];
+    J(0, 1) += dxi[a] * y[a];
+    J(1, 0) += deta[a] * x[a];
+    J(1, 1) += deta[a] * y[a];
+  }
+  const Eigen::Matrix2d Ji = J.inverse();
+  double exx = 0, eyy = 0, gxy = 0;
+  for (int a = 0; a < 4; ++a) {
+    const double nx = Ji(0, 0) * dxi[a] + Ji(0, 1) * deta[a],
+                 ny = Ji(1, 0) * dxi[a] + Ji(1, 1) * deta[a];
+    exx += nx * d[2 * a];
+    eyy += ny * d[2 * a + 1];
+    gxy += ny * d[2 * a] + nx * d[2 * a + 1];
+  }
+  const double nu = mat.nu;
+  double sxx, syy, szz;
+  if (mat.plane_strain) {
+    const double f = mat.E / ((1 + nu) * (1 - 2 * nu));
+    sxx = f * ((1 - nu) * exx + nu * eyy);
+    syy = f * (nu * exx + (1 - nu) * eyy);
+    szz = nu * (sxx + syy);
+  } else {
+    const double f = mat.E / (1 - nu * nu);
+    sxx = f * (exx + nu * eyy);
+    syy = f * (nu * exx + eyy);
+    szz = 0.0;
+  }
+  const double txy = mat.E / (2 * (1 + nu)) * gxy;
+  return std::sqrt(
+      0.5 * ((sxx - syy) * (sxx - syy) + (syy - szz) * (syy - szz) + (szz - sxx) * (szz - sxx)) +
+      3 * txy * txy);
+}
+
+}  // namespace mpsfem::fem

@@ -1,6 +1,7 @@
 #pragma once
 // Element matrices per unit depth, in global coordinates.
 #include <Eigen/Dense>
+#include <array>
 
 namespace mpsfem::fem {
 
@@ -22,5 +23,15 @@ void frame_matrices(double x1, double y1, double x2, double y2, double t, const 
 // element through a thin wall bends without shear locking; dofs (u, v) x 4.
 void quad_matrices(const double (&x)[4], const double (&y)[4], const Material& mat, bool lumped,
                    Matrix8& k, Matrix8& m);
+
+// Axial force N (tension positive) and mid-span bending moment of a linear frame element under
+// global end displacements d.
+std::array<double, 2> frame_section_forces(double x1, double y1, double x2, double y2, double t,
+                                           const Material& mat,
+                                           const Eigen::Matrix<double, 6, 1>& d);
+
+// Von Mises stress at the centre of a quadrilateral (where the incompatible modes vanish).
+double quad_von_mises(const double (&x)[4], const double (&y)[4], const Material& mat,
+                      const Eigen::Matrix<double, 8, 1>& d);
 
 }  // namespace mpsfem::fem

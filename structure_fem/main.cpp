@@ -104,10 +104,12 @@ class Recorder {
 // structure.h5 + structure.xdmf: the deformed mesh with displacement and velocity.
 class MeshSnapshots {
  public:
-  MeshSnapshots(const fem::Mesh& mesh, const std::string& dir)
-      : mesh_(mesh),
-        out_(dir + "/structure.h5", mesh.quads.empty() ? "Polyline" : "Quadrilateral",
-             mesh.quads.empty() ? 2 : 4) {
+  MeshSnapshots(const fem::Model& model, const std::string& dir)
+      : model_(model),
+        mesh_(model.mesh()),
+        out_(dir + "/structure.h5", mesh_.quads.empty() ? "Polyline" : "Quadrilateral",
+             mesh_.quads.empty() ? 2 : 4) {
+    const fem::Mesh& mesh = mesh_;
     std::vector<int> cells;
     for (const auto& e : mesh.frames) cells.insert(cells.end(), e.begin(), e.end());
     for (const auto& e : mesh.quads) cells.insert(cells.end(), e.begin(), e.end());
@@ -127,13 +129,21 @@ class MeshSnapshots {
     put("uy", [&](int i) { return u[i * dpn + 1]; });
     put("vx", [&](int i) { return v[i * dpn]; });
     put("vy", [&](int i) { return v[i * dpn + 1]; });
+    model_.element_results(u, first_, second_);
+    if (mesh_.quads.empty()) {
+      out_.write_cells("axial_force", first_);
+      out_.write_cells("bending_moment", second_);
+    } else {
+      out_.write_cells("von_mises", first_);
+    }
     out_.end();
   }
 
  private:
+  const fem::Model& model_;
   const fem::Mesh& mesh_;
   Snapshots out_;
-  std::vector<double> field_;
+  std::vector<double> field_, first_, second_;
 };
 
 VectorXd tip_load(const config::Case& cfg, const fem::Model& model) {
@@ -151,7 +161,7 @@ VectorXd tip_load(const config::Case& cfg, const fem::Model& model) {
 int run_modes(const fem::Model& model, int count, const std::string& dir) {
   const fem::Modes modes = fem::natural_modes(model, count);
   TimeSeries csv(dir + "/modes.csv", "", {"mode", "frequency_hz", "rigid_body"});
-  MeshSnapshots shapes(model.mesh(), dir);
+  MeshSnapshots shapes(model, dir);
   for (std::size_t q = 0; q < modes.frequencies.size(); ++q) {
     std::printf("%.6g\n", modes.frequencies[q]);
     const double row[] = {static_cast<double>(q + 1), modes.frequencies[q],
@@ -190,7 +200,7 @@ int fem_main(int argc, char** argv) {
                                : cfg.has_fluid()               ? "coupled"
                                                                : "transient";
   Recorder recorder(cfg, model, cl.output_dir);
-  MeshSnapshots snapshots(mesh, cl.output_dir);
+  MeshSnapshots snapshots(model, cl.output_dir);
   const VectorXd prescribed = tip_load(cfg, model) + model.gravity_load();
   if (analysis == "static") {
     const VectorXd u = fem::solve_static(model, prescribed);

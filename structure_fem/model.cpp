@@ -16,6 +16,7 @@ Model::Model(const config::Case& cfg) : f_(cfg.structure().fem()), mesh_(build_m
                            f_.density(), strain};
   const Material plane_mat{f_.youngs_modulus(), nu, f_.density(), strain};
   frame_modulus_ = frame_mat.E;
+  plane_strain_ = strain;
   const int ndof = mesh_.dofs();
   std::vector<Eigen::Triplet<double>> kt, mt;
   auto scatter = [&](const auto& ke, const auto& me, const int* dofs, int n) {
@@ -111,6 +112,37 @@ void Model::internal_force(const Eigen::VectorXd& y, Eigen::VectorXd& force,
   const double t = f_.thickness();
   corotational_frames(mesh_, {frame_modulus_ * t, frame_modulus_ * t * t * t / 12.0}, y, force,
                       tangent);
+}
+
+void Model::element_results(const Eigen::VectorXd& y, std::vector<double>& first,
+                            std::vector<double>& second) const {
+  first.clear();
+  second.clear();
+  const Material frame_mat{frame_modulus_, f_.poisson_ratio(), f_.density(), plane_strain_};
+  const Material plane_mat{f_.youngs_modulus(), f_.poisson_ratio(), f_.density(), plane_strain_};
+  const double t = f_.thickness();
+  for (const auto& e : mesh_.frames) {
+    Eigen::Matrix<double, 6, 1> d;
+    for (int k = 0; k < 3; ++k) {
+      d[k] = y[3 * e[0] + k];
+      d[3 + k] = y[3 * e[1] + k];
+    }
+    const auto nm = frame_section_forces(mesh_.x[e[0]], mesh_.y[e[0]], mesh_.x[e[1]], mesh_.y[e[1]],
+                                         t, frame_mat, d);
+    first.push_back(nm[0]);
+    second.push_back(nm[1]);
+  }
+  for (const auto& e : mesh_.quads) {
+    double x[4], yy[4];
+    Eigen::Matrix<double, 8, 1> d;
+    for (int a = 0; a < 4; ++a) {
+      x[a] = mesh_.x[e[a]];
+      yy[a] = mesh_.y[e[a]];
+      d[2 * a] = y[2 * e[a]];
+      d[2 * a + 1] = y[2 * e[a] + 1];
+    }
+    first.push_back(quad_von_mises(x, yy, plane_mat, d));
+  }
 }
 
 double Model::stable_dt() const {

@@ -39,6 +39,9 @@ class Model {
   bool corotational() const { return f_.corotational(); }
   void internal_force(const Eigen::VectorXd& y, Eigen::VectorXd& force,
                       SparseMatrix* tangent) const;
+  // Per element: axial force and bending moment (frames), or von Mises stress (plane elements).
+  void element_results(const Eigen::VectorXd& y, std::vector<double>& first,
+                       std::vector<double>& second) const;
   double newton_tolerance() const { return f_.newton_tolerance(); }
   int newton_max_iterations() const { return f_.newton_max_iterations(); }
   int load_steps() const { return f_.load_steps(); }
@@ -51,6 +54,7 @@ class Model {
   std::vector<int> free_;
   Eigen::VectorXd gravity_;
   double frame_modulus_ = 0.0;  // E, or E / (1 - nu^2) in plane strain
+  bool plane_strain_ = true;
 };
 
 }  // namespace mpsfem::fem

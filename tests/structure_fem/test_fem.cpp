@@ -274,3 +274,34 @@ TEST(Corotational, SmallVibrationMatchesTheLinearModel) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ElementResults, FrameMomentIsTheStaticMomentOfTheTipLoad) {
+  using namespace mpsfem;
+  const fem::Model model(cantilever(config::FemStructure::FRAME, 10, 1));
+  const Eigen::VectorXd u = fem::solve_static(model, tip_load(model, -kP));
+  std::vector<double> axial, moment;
+  model.element_results(u, axial, moment);
+  ASSERT_EQ(moment.size(), 10u);
+  for (int e = 0; e < 10; ++e) {
+    const double arm = kL - (e + 0.5) * kL / 10;  // to the element's mid-span
+    EXPECT_NEAR(std::fabs(moment[e]), kP * arm, 1e-6 * kP * kL) << "element " << e;
+    EXPECT_NEAR(axial[e], 0.0, 1e-6 * kP);
+  }
+}
+
+TEST(ElementResults, PlaneElementStressFollowsBeamTheory) {
+  using namespace mpsfem;
+  const fem::Model model(cantilever(config::FemStructure::PLANE, 40, 4));
+  const Eigen::VectorXd u = fem::solve_static(model, tip_load(model, -kP));
+  std::vector<double> vm, unused;
+  model.element_results(u, vm, unused);
+  // The outermost layer's centre sits 3t/8 from the axis: sigma = M y / I in the middle of the
+  // beam.
+  const int e = 20 * 4 + 3;  // element 20 along, top layer
+  const double M = kP * (kL - 20.5 * kL / 40), sigma = M * (3 * kT / 8) / kInertia;
+  EXPECT_NEAR(vm[e], sigma, 0.03 * sigma);
+}
+
+}  // namespace
