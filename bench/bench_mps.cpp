@@ -1,12 +1,15 @@
 // MPS cost per particle and step on the dam break of Koshizuka & Oka, at about 5k, 20k and 80k
 // fluid particles, with 1 and 2 OpenMP threads: microseconds per particle per step, split into
 // neighbour search, PPE assembly, PPE solve and the rest, and the PPE iteration count.
-// Usage: bench_mps [CASE] [STEPS]   (default: cases/dam_break.case, 40 measured steps)
+// Usage: bench_mps [CASE] [STEPS] [PRECONDITIONER]
+//   (default: cases/dam_break.case, 40 measured steps, the case's fluid.ppe_preconditioner)
 #include <omp.h>
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
+#include <vector>
 
 #include "common/case_loader.hpp"
 #include "fluid_mps/solver.hpp"
@@ -17,14 +20,27 @@ int main(int argc, char** argv) {
   const std::string file =
       argc > 1 ? argv[1] : std::string(MPSFEM_SOURCE_DIR) + "/cases/dam_break.case";
   const int measured = argc > 2 ? std::atoi(argv[2]) : 40;
-  const config::Case base = load_case(file);
+  config::Case base = load_case(file);
+  if (argc > 3) {
+    config::Fluid::Preconditioner p;
+    if (!config::Fluid::Preconditioner_Parse(argv[3], &p)) {
+      std::fprintf(stderr, "bench_mps: unknown preconditioner %s\n", argv[3]);
+      return 1;
+    }
+    base.mutable_fluid()->set_ppe_preconditioner(p);
+  }
+  std::printf("preconditioner: %s\n\n",
+              config::Fluid::Preconditioner_Name(base.fluid().ppe_preconditioner()).c_str());
   const double area = (base.fluid().water(0).upper().x() - base.fluid().water(0).lower().x()) *
                       (base.fluid().water(0).upper().y() - base.fluid().water(0).lower().y());
   std::printf(
       "| fluid particles | threads | us/particle/step | neighbours | PPE assembly | PPE solve | "
       "rest | PPE iterations |\n");
   std::printf("|---|---|---|---|---|---|---|---|\n");
-  for (double target : {5000.0, 20000.0, 80000.0}) {
+  const char* sizes = std::getenv("BENCH_MPS_SIZES");  // e.g. "80000" for one size
+  std::vector<double> targets = {5000.0, 20000.0, 80000.0};
+  if (sizes) targets = {std::atof(sizes)};
+  for (double target : targets) {
     config::Case cfg = base;
     cfg.mutable_fluid()->set_l0(std::sqrt(area / target));
     for (int threads : {1, 2}) {

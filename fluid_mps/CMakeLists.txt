@@ -1,5 +1,5 @@
-add_library(mpsfem_mps STATIC model.cpp neighbors.cpp output.cpp pressure_solver.cpp scene.cpp solver.cpp)
-target_link_libraries(mpsfem_mps PUBLIC mpsfem_common OpenMP::OpenMP_CXX)
+add_library(mpsfem_mps STATIC amg.cpp model.cpp neighbors.cpp output.cpp pressure_solver.cpp scene.cpp solver.cpp)
+target_link_libraries(mpsfem_mps PUBLIC mpsfem_common Eigen3::Eigen OpenMP::OpenMP_CXX)
 
 add_executable(fluid_mps main.cpp)
 target_link_libraries(fluid_mps PRIVATE mpsfem_mps mpsfem_adapter)

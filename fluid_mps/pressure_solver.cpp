@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "fluid_mps/amg.hpp"
+
 namespace mpsfem::mps {
 
 namespace {
@@ -38,6 +40,12 @@ void multiply(const CsrMatrix& a, const std::vector<double>& x, std::vector<doub
 
 }  // namespace
 
+PressureSolver::PressureSolver(config::Fluid::Preconditioner kind)
+    : kind_(kind),
+      amg_(kind == config::Fluid::ALGEBRAIC_MULTIGRID ? std::make_unique<Amg>() : nullptr) {}
+
+PressureSolver::~PressureSolver() = default;
+
 void PressureSolver::factorize(const CsrMatrix& a) {
   const std::size_t n = a.rows();
   inverse_diagonal_.resize(n);
@@ -49,6 +57,10 @@ void PressureSolver::factorize(const CsrMatrix& a) {
         inverse_diagonal_[i] = 1.0 / a.val[k];
       }
   if (kind_ == config::Fluid::JACOBI) return;
+  if (amg_) {
+    amg_->setup(a);
+    return;
+  }
   lu_ = a;
   position_.assign(n, -1);
   // ILU(0), IKJ order; for a symmetric matrix this is IC(0) with U = D L^T.
@@ -70,7 +82,11 @@ void PressureSolver::factorize(const CsrMatrix& a) {
   }
 }
 
-void PressureSolver::precondition(const std::vector<double>& r, std::vector<double>& z) const {
+void PressureSolver::precondition(const std::vector<double>& r, std::vector<double>& z) {
+  if (amg_) {
+    amg_->apply(r, z);
+    return;
+  }
   const std::size_t n = r.size();
   if (kind_ == config::Fluid::JACOBI) {
 #pragma omp parallel for schedule(static)

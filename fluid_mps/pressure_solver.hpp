@@ -3,9 +3,14 @@
 // compressed rows (column indices sorted in each row), preconditioned conjugate gradients with
 // incomplete Cholesky IC(0) or Jacobi, warm-started from the previous pressure.
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "case.pb.h"
+
+namespace mpsfem::mps {
+class Amg;
+}
 
 namespace mpsfem::mps {
 
@@ -29,14 +34,15 @@ struct SolveStats {
 
 class PressureSolver {
  public:
-  explicit PressureSolver(config::Fluid::Preconditioner kind) : kind_(kind) {}
+  explicit PressureSolver(config::Fluid::Preconditioner kind);
+  ~PressureSolver();
   // Solves A x = b from the initial guess in x.
   SolveStats solve(const CsrMatrix& a, const std::vector<double>& b, std::vector<double>& x,
                    double tolerance, int max_iterations);
 
  private:
   void factorize(const CsrMatrix& a);
-  void precondition(const std::vector<double>& r, std::vector<double>& z) const;
+  void precondition(const std::vector<double>& r, std::vector<double>& z);
 
   config::Fluid::Preconditioner kind_;
   // IC(0) in its ILU(0) form: unit lower L and upper U = D L^T on A's pattern.
@@ -45,6 +51,7 @@ class PressureSolver {
   std::vector<std::int32_t> position_;  // scratch: column -> position in the current row
   std::vector<double> inverse_diagonal_;
   std::vector<double> r_, z_, p_, q_;
+  std::unique_ptr<Amg> amg_;
 };
 
 }  // namespace mpsfem::mps

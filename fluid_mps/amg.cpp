@@ -1,0 +1,157 @@
+#include "fluid_mps/amg.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mpsfem::mps {
+
+namespace {
+
+constexpr std::size_t kCoarsest = 100;   // rows solved directly
+constexpr double kStrength = 0.5;        // strong: |a_ij| >= kStrength max_k |a_ik|
+constexpr double kOmega = 0.6;           // Jacobi damping
+constexpr int kSweeps = 2;               // pre- and post-smoothing sweeps
+constexpr double kOverCorrection = 2.0;  // plain aggregation under-corrects smooth errors
+
+void residual(const CsrMatrix& a, const std::vector<double>& x, const std::vector<double>& b,
+              std::vector<double>& r) {
+  const std::size_t n = a.rows();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    double s = b[i];
+    for (std::int64_t k = a.row[i]; k < a.row[i + 1]; ++k) s -= a.val[k] * x[a.col[k]];
+    r[i] = s;
+  }
+}
+
+}  // namespace
+
+void Amg::setup(const CsrMatrix& a) {
+  levels_.resize(1);
+  levels_[0].a = a;
+  while (true) {
+    Level& fine = levels_.back();
+    const std::size_t n = fine.a.rows();
+    fine.inverse_diagonal.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::int64_t k = fine.a.row[i]; k < fine.a.row[i + 1]; ++k)
+        if (fine.a.col[k] == static_cast<std::int32_t>(i))
+          fine.inverse_diagonal[i] = 1.0 / fine.a.val[k];
+    fine.x.resize(n);
+    fine.b.resize(n);
+    fine.r.resize(n);
+    if (n <= kCoarsest) break;
+    Level coarse;
+    build_coarse(fine, coarse);
+    if (coarse.a.rows() * 10 > n * 9) break;  // aggregation stalled
+    levels_.push_back(std::move(coarse));
+  }
+  const Level& last = levels_.back();
+  const std::size_t n = last.a.rows();
+  Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(n, n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::int64_t k = last.a.row[i]; k < last.a.row[i + 1]; ++k)
+      dense(i, last.a.col[k]) = last.a.val[k];
+  coarsest_.compute(dense);
+}
+
+void Amg::build_coarse(Level& fine, Level& coarse) {
+  const CsrMatrix& a = fine.a;
+  const std::size_t n = a.rows();
+  auto strong = [&](std::size_t i, std::int64_t k, double row_max) {
+    return a.col[k] != static_cast<std::int32_t>(i) && -a.val[k] >= kStrength * row_max;
+  };
+  row_max_.assign(n, 0.0);
+  std::vector<double>& row_max = row_max_;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::int64_t k = a.row[i]; k < a.row[i + 1]; ++k)
+      if (a.col[k] != static_cast<std::int32_t>(i)) row_max[i] = std::max(row_max[i], -a.val[k]);
+  // Pass 1: a free row whose strong neighbours are all free seeds an aggregate with them.
+  fine.aggregate.assign(n, -1);
+  std::int32_t count = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (fine.aggregate[i] >= 0) continue;
+    bool free = true;
+    for (std::int64_t k = a.row[i]; k < a.row[i + 1] && free; ++k)
+      if (strong(i, k, row_max[i]) && fine.aggregate[a.col[k]] >= 0) free = false;
+    if (!free) continue;
+    fine.aggregate[i] = count;
+    for (std::int64_t k = a.row[i]; k < a.row[i + 1]; ++k)
+      if (strong(i, k, row_max[i])) fine.aggregate[a.col[k]] = count;
+    ++count;
+  }
+  // Pass 2: the rest joins a strongly connected aggregate, or forms its own.
+  for (std::size_t i = 0; i < n; ++i) {
+    if (fine.aggregate[i] >= 0) continue;
+    for (std::int64_t k = a.row[i]; k < a.row[i + 1]; ++k)
+      if (strong(i, k, row_max[i]) && fine.aggregate[a.col[k]] >= 0) {
+        fine.aggregate[i] = fine.aggregate[a.col[k]];
+        break;
+      }
+    if (fine.aggregate[i] < 0) fine.aggregate[i] = count++;
+  }
+  // Galerkin product with the piecewise-constant prolongation: sum the entries by aggregate.
+  // Members of each aggregate, by counting sort.
+  member_start_.assign(count + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) ++member_start_[fine.aggregate[i] + 1];
+  for (std::int32_t I = 0; I < count; ++I) member_start_[I + 1] += member_start_[I];
+  members_.resize(n);
+  cursor_.assign(member_start_.begin(), member_start_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i)
+    members_[cursor_[fine.aggregate[i]]++] = static_cast<std::int32_t>(i);
+  marker_.assign(count, -1);
+  CsrMatrix& c = coarse.a;
+  c.clear();
+  for (std::int32_t I = 0; I < count; ++I) {
+    const std::int64_t start = static_cast<std::int64_t>(c.col.size());
+    for (std::int32_t m = member_start_[I]; m < member_start_[I + 1]; ++m)
+      for (std::int64_t k = a.row[members_[m]]; k < a.row[members_[m] + 1]; ++k) {
+        const std::int32_t J = fine.aggregate[a.col[k]];
+        if (marker_[J] < start) {
+          marker_[J] = static_cast<std::int32_t>(c.col.size());
+          c.col.push_back(J);
+          c.val.push_back(a.val[k]);
+        } else {
+          c.val[marker_[J]] += a.val[k];
+        }
+      }
+    c.row.push_back(static_cast<std::int64_t>(c.col.size()));
+  }
+}
+
+void Amg::cycle(std::size_t l) {
+  Level& L = levels_[l];
+  const std::size_t n = L.a.rows();
+  if (l + 1 == levels_.size()) {
+    Eigen::Map<const Eigen::VectorXd> b(L.b.data(), n);
+    Eigen::Map<Eigen::VectorXd>(L.x.data(), n) = coarsest_.solve(b);
+    return;
+  }
+  std::fill(L.x.begin(), L.x.end(), 0.0);
+  auto smooth = [&] {
+    for (int s = 0; s < kSweeps; ++s) {
+      residual(L.a, L.x, L.b, L.r);
+#pragma omp parallel for schedule(static)
+      for (std::size_t i = 0; i < n; ++i) L.x[i] += kOmega * L.inverse_diagonal[i] * L.r[i];
+    }
+  };
+  smooth();
+  residual(L.a, L.x, L.b, L.r);
+  Level& C = levels_[l + 1];
+  std::fill(C.b.begin(), C.b.end(), 0.0);
+  for (std::size_t i = 0; i < n; ++i) C.b[L.aggregate[i]] += L.r[i];  // restriction P^T r
+  cycle(l + 1);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    L.x[i] += kOverCorrection * C.x[L.aggregate[i]];  // prolongation
+  smooth();
+}
+
+void Amg::apply(const std::vector<double>& r, std::vector<double>& z) {
+  Level& top = levels_[0];
+  top.b = r;
+  cycle(0);
+  z = top.x;
+}
+
+}  // namespace mpsfem::mps

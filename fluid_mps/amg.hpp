@@ -1,0 +1,39 @@
+#pragma once
+// Algebraic multigrid preconditioner for the PPE: plain aggregation of strongly connected
+// particles (the nearest ring of the Laplacian's support), Galerkin coarse matrices, damped
+// Jacobi smoothing (parallel), and a dense Cholesky solve on the coarsest level. One symmetric
+// V-cycle is applied per conjugate-gradient iteration, so the iteration count stays nearly flat
+// as the resolution grows.
+#include <Eigen/Dense>
+#include <cstdint>
+#include <vector>
+
+#include "fluid_mps/pressure_solver.hpp"
+
+namespace mpsfem::mps {
+
+class Amg {
+ public:
+  void setup(const CsrMatrix& a);
+  // z = (V-cycle) r, from a zero initial guess.
+  void apply(const std::vector<double>& r, std::vector<double>& z);
+  int levels() const { return static_cast<int>(levels_.size()); }
+
+ private:
+  struct Level {
+    CsrMatrix a;  // this level's matrix (level 0: a copy of the PPE)
+    std::vector<double> inverse_diagonal;
+    std::vector<std::int32_t> aggregate;  // fine row -> coarse row
+    std::vector<double> x, b, r;          // work vectors
+  };
+  void build_coarse(Level& fine, Level& coarse);
+  void cycle(std::size_t level);
+
+  std::vector<Level> levels_;
+  Eigen::LLT<Eigen::MatrixXd> coarsest_;
+  std::vector<std::int32_t> marker_;
+  std::vector<std::int32_t> members_, member_start_, cursor_;  // fine rows by aggregate
+  std::vector<double> row_max_;
+};
+
+}  // namespace mpsfem::mps
