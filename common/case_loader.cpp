@@ -246,14 +246,17 @@ config::Case load_case(const std::string& path) {
   if (!in) throw UserError(path + ": cannot open case file");
   std::stringstream text;
   text << in.rdbuf();
+  return parse_case(text.str(), path);
+}
 
+config::Case parse_case(const std::string& text, const std::string& path) {
   config::Case cfg;
   pb::TextFormat::ParseInfoTree tree;
   FirstError errors;
   pb::TextFormat::Parser parser;
   parser.RecordErrorsTo(&errors);
   parser.WriteLocationsTo(&tree);
-  if (!parser.ParseFromString(text.str(), &cfg))
+  if (!parser.ParseFromString(text, &cfg))
     throw UserError(path + ":" + (errors.message().empty() ? "1: cannot parse" : errors.message()));
 
   const Checker c(path);

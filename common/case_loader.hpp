@@ -9,5 +9,7 @@ namespace mpsfem {
 
 // Parses and validates; throws UserError naming file, line and field on the first problem.
 config::Case load_case(const std::string& path);
+// The same for a case held in memory; `name` stands for the file in error lines.
+config::Case parse_case(const std::string& text, const std::string& name);
 
 }  // namespace mpsfem

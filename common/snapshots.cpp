@@ -48,7 +48,7 @@ void Snapshots::begin(double time, std::size_t points) {
   H5Awrite(attr, H5T_NATIVE_DOUBLE, &time);
   H5Aclose(attr);
   H5Sclose(space);
-  entries_.push_back({time, group, points, {}});
+  entries_.push_back({time, group, points, {}, {}});
 }
 
 void Snapshots::write(const std::string& name, std::span<const double> values) {
