@@ -36,6 +36,10 @@ Solver::Solver(const config::Case& cfg, Scene scene)
   for (const config::Rectangle& w : cfg.fluid().water())
     height = std::max(height, w.upper().y() - cfg.fluid().tank().lower().y());
   reference_speed_ = std::sqrt(2.0 * std::hypot(gravity_[0], gravity_[1]) * height);
+  const double body_speed =
+      std::hypot(cfg.body().initial_velocity().x(), cfg.body().initial_velocity().y());
+  runaway_speed_ = cfg.fluid().max_velocity() > 0.0 ? cfg.fluid().max_velocity()
+                                                    : 10.0 * std::max(reference_speed_, body_speed);
   neighbors_.configure(model_.re_lap, scene_.lower, scene_.upper);
   for (auto& s : scratch_) s.resize(ps_.size());
   row_of_.resize(ps_.size());
@@ -324,15 +328,17 @@ void Solver::reorder_fluid() {
 }
 
 void Solver::check_health() const {
-  const double limit = cfg_.fluid().max_velocity();
+  const double limit = runaway_speed_;
   const auto& t = cfg_.fluid().tank();
   for (std::size_t i = ps_.first_fluid; i < ps_.size(); ++i) {
     const double x = ps_.r[0][i], y = ps_.r[1][i], speed = std::hypot(ps_.u[0][i], ps_.u[1][i]);
     std::string what;
     if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(speed) || !std::isfinite(ps_.p[i]))
       what = "a non-finite value";
-    else if (limit > 0.0 && speed > limit)
-      what = "speed " + std::to_string(speed) + " m/s above fluid.max_velocity";
+    else if (speed > limit)
+      what = "speed " + std::to_string(speed) + " m/s above the runaway limit " +
+             std::to_string(limit) +
+             " m/s (fluid.max_velocity, or 10 times the scene's reference speed)";
     else if (x < t.lower().x() - model_.l0 || x > t.upper().x() + model_.l0 ||
              y < t.lower().y() - model_.l0)
       what = "left the tank";

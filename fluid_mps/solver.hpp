@@ -78,6 +78,7 @@ class Solver {
   StepTimes times_;
   std::array<double, kDim> gravity_;
   double reference_speed_ = 0.0;  // sqrt(2 g H), H the height of the tallest water block
+  double runaway_speed_ = 0.0;    // a fluid particle faster than this stops the run
   double time_ = 0.0;
   unsigned long steps_ = 0;
   bool neighbors_built_ = false;

@@ -100,7 +100,7 @@ TEST(DamBreak, RunawayParticleStopsTheRunNamingIt) {
   } catch (const UserError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("fluid particle"), std::string::npos) << what;
-    EXPECT_NE(what.find("above fluid.max_velocity at step"), std::string::npos) << what;
+    EXPECT_NE(what.find("above the runaway limit 0.500000 m/s"), std::string::npos) << what;
   }
 }
 
