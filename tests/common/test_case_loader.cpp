@@ -23,7 +23,8 @@ fluid {
 std::string error_of(const std::string& text) {
   // One file per test: ctest runs the tests of this suite in parallel processes.
   const std::string path = ::testing::TempDir() + "/case_under_test_" +
-                           ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".case";
+                           ::testing::UnitTest::GetInstance()->current_test_info()->name() +
+                           ".case";
   std::ofstream(path) << text;
   try {
     mpsfem::load_case(path);
