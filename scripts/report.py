@@ -18,6 +18,19 @@ def series(path):
     return {k: [float(r[k]) for r in rows] for k in rows[0]} if rows else {}
 
 
+def case_value(run, field):
+    """A numeric field of the case a run was made from (scripts/run keeps it as input.case)."""
+    path = os.path.join(run, "input.case")
+    if not os.path.exists(path):
+        return None
+    with open(path) as f:
+        for line in f:
+            code = line.split("#")[0]
+            if field + ":" in code:
+                return float(code.split(field + ":")[1].split()[0].rstrip("}"))
+    return None
+
+
 def campbell_weynberg(s_over_d):
     return 5.15 / (1 + 19 * s_over_d) + 0.55 * s_over_d
 
@@ -87,6 +100,34 @@ def main(argv):
         fig.tight_layout()
         fig.savefig(os.path.join(to, "diameters.png"), dpi=90)
         lines += ["## Shell diameters", "", "![diameters](diameters.png)", ""]
+
+    # Peak force coefficient against Young's modulus (Fig. 13) and peak diameter change against
+    # impact velocity (Fig. 15), for the runs whose cases say so.
+    by_e = [(case_value(data[n], "youngs_modulus"), max(s["cd"]), n) for n, s in entry.items()]
+    by_e = sorted((e, c, n) for e, c, n in by_e if e is not None)
+    if len(by_e) > 1:
+        fig, ax = plt.subplots(figsize=(6, 4))
+        ax.plot([e / 1e9 for e, _, _ in by_e], [c for _, c, _ in by_e], "o-", label="elastic shells")
+        rigid = [max(s["cd"]) for n, s in entry.items() if case_value(data[n], "youngs_modulus") is None
+                 and "half_buoyant" in n and "fall" not in n]
+        if rigid:
+            ax.axhline(rigid[0], color="k", ls="--", label="rigid")
+        ax.set_xlabel("E (GPa)")
+        ax.set_ylabel("peak Cs")
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        fig.savefig(os.path.join(to, "peak_force_vs_modulus.png"), dpi=90)
+        lines += ["## Peak force coefficient against Young's modulus", "",
+                  "![peak force](peak_force_vs_modulus.png)", ""]
+    speeds = []
+    for n, s in rings.items():
+        v0 = abs(s["vy"][0])
+        speeds.append((v0, min(s["d_vertical"]), n))
+    speeds.sort()
+    if len(speeds) > 1:
+        lines += ["| run | V0 (m/s) | largest vertical-diameter change (mm) |", "|---|---|---|"]
+        lines += [f"| {n} | {v:.3f} | {1e3 * d:.2f} |" for v, d, n in speeds]
+        lines.append("")
 
     fronts = {n: series(os.path.join(r, "fluid_series.csv")) for n, r in data.items()
               if os.path.exists(os.path.join(r, "fluid_series.csv"))}
