@@ -58,7 +58,7 @@ class Solver {
   void reorder_fluid();
   void check_health() const;
 
-  const config::Case& cfg_;
+  const config::Case cfg_;  // a copy: the solver may outlive the case it came from
   Scene scene_;
   Particles& ps_;
   Model model_;

@@ -47,7 +47,7 @@ class Model {
   int load_steps() const { return f_.load_steps(); }
 
  private:
-  const config::FemStructure& f_;
+  const config::FemStructure f_;  // a copy: the model may outlive the case it came from
   Mesh mesh_;
   SparseMatrix k_, m_;
   double b1_ = 0.0, b2_ = 0.0;
