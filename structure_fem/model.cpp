@@ -1,5 +1,6 @@
 #include "structure_fem/model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -17,6 +18,9 @@ Model::Model(const config::Case& cfg) : f_(cfg.structure().fem()), mesh_(build_m
   const Material plane_mat{f_.youngs_modulus(), nu, f_.density(), strain};
   frame_modulus_ = frame_mat.E;
   plane_strain_ = strain;
+  const auto [xmin, xmax] = std::minmax_element(mesh_.x.begin(), mesh_.x.end());
+  const auto [ymin, ymax] = std::minmax_element(mesh_.y.begin(), mesh_.y.end());
+  length_scale_ = std::max(*xmax - *xmin, *ymax - *ymin);
   const int ndof = mesh_.dofs();
   std::vector<Eigen::Triplet<double>> kt, mt;
   auto scatter = [&](const auto& ke, const auto& me, const int* dofs, int n) {

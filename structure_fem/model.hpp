@@ -42,6 +42,7 @@ class Model {
   // Per element: axial force and bending moment (frames), or von Mises stress (plane elements).
   void element_results(const Eigen::VectorXd& y, std::vector<double>& first,
                        std::vector<double>& second) const;
+  double length_scale() const { return length_scale_; }  // largest extent of the mesh
   double newton_tolerance() const { return f_.newton_tolerance(); }
   int newton_max_iterations() const { return f_.newton_max_iterations(); }
   int load_steps() const { return f_.load_steps(); }
@@ -55,6 +56,7 @@ class Model {
   Eigen::VectorXd gravity_;
   double frame_modulus_ = 0.0;  // E, or E / (1 - nu^2) in plane strain
   bool plane_strain_ = true;
+  double length_scale_ = 0.0;
 };
 
 }  // namespace mpsfem::fem

@@ -86,7 +86,6 @@ void Newmark::step_nonlinear(double dt, const Eigen::VectorXd& f) {
   const double a3 = 1.0 / (2.0 * beta) - 1.0, a6 = dt * (1.0 - gamma), a7 = gamma * dt;
   Eigen::VectorXd y = y_, a, v, internal;
   SparseMatrix tangent;
-  double first_work = 0.0;
   bool converged = false;
   for (int it = 0;; ++it) {
     a = a0 * (y - y_) - a2 * v_ - a3 * a_;
@@ -108,10 +107,10 @@ void Newmark::step_nonlinear(double dt, const Eigen::VectorXd& f) {
       throw UserError("structure: co-rotational tangent is not positive definite");
     const Eigen::VectorXd dy = effective_.solve(r);
     y += dy;
-    // Energy criterion as well: fine meshes reach the round-off floor of the residual first.
-    const double work = std::fabs(dy.dot(r));
-    if (it == 0) first_work = work;
-    converged = work <= model_.newton_tolerance() * model_.newton_tolerance() * first_work;
+    // The residual of a stiff mesh can sit at its round-off floor above the tolerance: an
+    // update at the round-off level of the coordinates ends the iterations as well.
+    converged =
+        dy.cwiseAbs().maxCoeff() <= 1e-12 * (model_.length_scale() + y.cwiseAbs().maxCoeff());
   }
   factored_dt_ = 0.0;  // the factorization now holds a tangent
   y_ = y;
