@@ -330,23 +330,48 @@ void Solver::reorder_fluid() {
 void Solver::check_health() const {
   const double limit = runaway_speed_;
   const auto& t = cfg_.fluid().tank();
+  const double l0 = model_.l0;
+  auto outside = [&](double x, double y) {
+    return x < t.lower().x() - l0 || x > t.upper().x() + l0 || y < t.lower().y() - l0;
+  };
+  auto fail = [&](const std::string& who, std::size_t i, const std::string& what) {
+    std::ostringstream os;
+    os << who << " " << i << " at (" << ps_.r[0][i] << ", " << ps_.r[1][i] << "): " << what
+       << " at step " << steps_ << ", t = " << time_;
+    throw UserError(os.str());
+  };
+  // The body: its wall particles must stay inside the tank; fluid must not get inside it (the
+  // body's centroid and the smallest distance from it to its own wall layer bound its inside).
+  double cx = 0.0, cy = 0.0, inner = std::numeric_limits<double>::infinity();
+  const std::size_t walls = scene_.interface_count;
+  for (std::size_t k = 0; k < walls; ++k) {
+    const std::size_t i = ps_.first_body + k;
+    if (!std::isfinite(ps_.r[0][i]) || !std::isfinite(ps_.r[1][i]) ||
+        outside(ps_.r[0][i], ps_.r[1][i]))
+      fail("body particle", i, "the body left the tank");
+    cx += ps_.r[0][i] / walls;
+    cy += ps_.r[1][i] / walls;
+  }
+  for (std::size_t k = 0; k < walls; ++k)
+    inner = std::min(
+        inner, std::hypot(ps_.r[0][ps_.first_body + k] - cx, ps_.r[1][ps_.first_body + k] - cy));
+  const double inside = walls > 0 ? inner - l0 : -1.0;
   for (std::size_t i = ps_.first_fluid; i < ps_.size(); ++i) {
     const double x = ps_.r[0][i], y = ps_.r[1][i], speed = std::hypot(ps_.u[0][i], ps_.u[1][i]);
-    std::string what;
     if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(speed) || !std::isfinite(ps_.p[i]))
-      what = "a non-finite value";
-    else if (speed > limit)
-      what = "speed " + std::to_string(speed) + " m/s above the runaway limit " +
-             std::to_string(limit) +
-             " m/s (fluid.max_velocity, or 10 times the scene's reference speed)";
-    else if (x < t.lower().x() - model_.l0 || x > t.upper().x() + model_.l0 ||
-             y < t.lower().y() - model_.l0)
-      what = "left the tank";
-    if (what.empty()) continue;
-    std::ostringstream os;
-    os << "fluid particle " << i << " at (" << x << ", " << y << "): " << what << " at step "
-       << steps_ << ", t = " << time_;
-    throw UserError(os.str());
+      fail("fluid particle", i, "a non-finite value");
+    if (outside(x, y)) fail("fluid particle", i, "left the tank");
+    if (inside > 0.0 && std::hypot(x - cx, y - cy) < inside)
+      fail("fluid particle", i, "got inside the body");
+  }
+  // Speeds last: a body or tank breach usually flings particles too, and is the better diagnosis.
+  for (std::size_t i = ps_.first_fluid; i < ps_.size(); ++i) {
+    const double speed = std::hypot(ps_.u[0][i], ps_.u[1][i]);
+    if (speed > limit)
+      fail("fluid particle", i,
+           "speed " + std::to_string(speed) + " m/s above the runaway limit " +
+               std::to_string(limit) +
+               " m/s (fluid.max_velocity, or 10 times the scene's reference speed)");
   }
 }
 

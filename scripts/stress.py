@@ -15,14 +15,15 @@ import matplotlib.pyplot as plt  # noqa: E402
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 ENTRY = os.path.join(ROOT, "cases", "water_entry_elastic_e1_frame_coarse.case")
 DAM = os.path.join(ROOT, "cases", "dam_break_coarse.case")
-NOISY = 0.5  # step-to-step force oscillation over the force itself, after the slam
+NOISY = 1.0  # RMS step-to-step change of the fluid force over its RMS, after the slam (t > 0.02 s)
 
 
 def with_fluid(text, line):
     return text.replace("fluid {\n", "fluid {\n  " + line + "\n", 1)
 
 
-def variant(base, cfl=None, fixed_dt=None, gamma=None, modulus=None, speed=None, rule=None, transfer=None):
+def variant(base, cfl=None, fixed_dt=None, gamma=None, modulus=None, speed=None, rule=None, transfer=None,
+            max_dt=None):
     with open(base) as f:
         text = f.read()
     if cfl is not None:
@@ -35,6 +36,8 @@ def variant(base, cfl=None, fixed_dt=None, gamma=None, modulus=None, speed=None,
         text = re.sub(r"youngs_modulus: \S+", f"youngs_modulus: {modulus}", text)
     if speed is not None:
         text = re.sub(r"initial_velocity \{ y: \S+ \}", f"initial_velocity {{ y: -{speed} }}", text)
+    if max_dt is not None:
+        text = re.sub(r"max_dt: \S+", f"max_dt: {max_dt}", text)
     options = []
     if rule:
         options.append(f"time_step_rule: {rule}")
@@ -49,7 +52,8 @@ def runs():
     out = []
     for cfl in (0.1, 0.2, 0.4, 0.6, 0.8, 0.95):
         for e in (5e7, 1e8, 5e8, 1e9, 1e10):
-            out.append((f"map_c{cfl}_e{e:g}", ENTRY, dict(cfl=cfl, modulus=e), {"C": cfl, "E": e}))
+            # max_dt lifted so that Eq. 20 alone sets the step
+            out.append((f"map_c{cfl}_e{e:g}", ENTRY, dict(cfl=cfl, modulus=e, max_dt=0.01), {"C": cfl, "E": e}))
     for g in (0.0, 0.01, 0.05, 0.2):
         out.append((f"gamma{g}_entry", ENTRY, dict(gamma=g), {"gamma": g}))
         out.append((f"gamma{g}_dam", DAM, dict(gamma=g), {"gamma": g}))
