@@ -19,13 +19,19 @@ TimeSeries::TimeSeries(const std::string& csv_path, const std::string& h5_path,
   file_ = H5Fcreate(h5_path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (file_ < 0) throw UserError("cannot write " + h5_path);
   const hid_t group = H5Gcreate2(file_, "series", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  const hsize_t initial = 0, unlimited = H5S_UNLIMITED, chunk = 256;
+  // Large chunks (few index entries) and no chunk cache: rows are written once and never read
+  // back, so memory stays flat however long the run (HDF5 caches 1 MiB per dataset by default,
+  // and keeps an index entry per chunk).
+  const hsize_t initial = 0, unlimited = H5S_UNLIMITED, chunk = 4096;
   const hid_t space = H5Screate_simple(1, &initial, &unlimited);
   const hid_t props = H5Pcreate(H5P_DATASET_CREATE);
   H5Pset_chunk(props, 1, &chunk);
+  const hid_t access = H5Pcreate(H5P_DATASET_ACCESS);
+  H5Pset_chunk_cache(access, 0, 0, H5D_CHUNK_CACHE_W0_DEFAULT);
   for (const std::string& name : columns_)
     datasets_.push_back(
-        H5Dcreate2(group, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, props, H5P_DEFAULT));
+        H5Dcreate2(group, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, props, access));
+  H5Pclose(access);
   H5Pclose(props);
   H5Sclose(space);
   H5Gclose(group);
