@@ -96,9 +96,12 @@ def one(out, item):
     name, base, overrides, params = item
     folder = os.path.join(out, name)
     done = os.path.join(folder, "class.txt")
-    if os.path.exists(done):  # resumable: finished runs are not redone
+    if os.path.exists(done):  # resumable: finished runs are not redone, only reclassified
         with open(done) as f:
-            return name, params, *f.read().split("\t")
+            verdict, t_end, noise, reason = (f.read().split("\t") + [""] * 4)[:4]
+        if verdict != "failed":
+            verdict = "noisy" if float(noise) > NOISY else "stable"
+        return name, params, verdict, t_end, noise, reason
     os.makedirs(folder, exist_ok=True)
     case = os.path.join(folder, name + ".case")
     with open(case, "w") as f:
