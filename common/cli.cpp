@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "common/error.hpp"
+#include "common/interrupt.hpp"
 
 namespace mpsfem {
 
@@ -61,6 +62,7 @@ CommandLine parse_command_line(int argc, char** argv, const ProgramInfo& info) {
 }
 
 int run_main(const char* name, int (*body)(int, char**), int argc, char** argv) {
+  install_interrupt_handlers();
   try {
     return body(argc, argv);
   } catch (const std::exception& e) {

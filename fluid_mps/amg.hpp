@@ -17,7 +17,6 @@ class Amg {
   void setup(const CsrMatrix& a);
   // z = (V-cycle) r, from a zero initial guess.
   void apply(const std::vector<double>& r, std::vector<double>& z);
-  int levels() const { return static_cast<int>(levels_.size()); }
 
  private:
   struct Level {

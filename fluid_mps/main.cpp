@@ -9,6 +9,7 @@
 #include "common/case_loader.hpp"
 #include "common/cli.hpp"
 #include "common/error.hpp"
+#include "common/interrupt.hpp"
 #include "common/step_size.hpp"
 #include "coupler/adapter/participant.hpp"
 #include "fluid_mps/output.hpp"
@@ -60,6 +61,7 @@ int fluid_main(int argc, char** argv) {
             series_every = cfg.fluid().series_every();
   std::vector<double> pressure(scene.interface_count);
   Progress progress;
+  bool stepping = false;  // a failure inside a step leaves a state not worth keeping
   try {
     if (participant)
       participant->initialize({mps::kDim,
@@ -83,7 +85,10 @@ int fluid_main(int argc, char** argv) {
         if (left <= 1e-9 * cfg.end_time()) break;
         dt = fit_to_end(solver.stable_dt(), left);
       }
+      throw_if_interrupted();
+      stepping = true;
       solver.step(dt);
+      stepping = false;
       if (participant) {
         solver.interface_pressure(pressure);
         const auto f = solver.body_force();
@@ -98,10 +103,8 @@ int fluid_main(int argc, char** argv) {
     if (participant) participant->finalize();
   } catch (const std::exception& e) {
     if (participant) participant->fail(e.what());
-    if (solver.steps() > 0) {
-      solver.restore_last_good();
-      output.snapshot(solver);
-    }
+    if (stepping) solver.restore_last_good();
+    if (solver.steps() > 0) output.snapshot(solver);
     output.flush();
     throw;
   }

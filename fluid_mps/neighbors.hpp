@@ -20,7 +20,6 @@ class NeighborList {
 
   const std::int32_t* begin(std::size_t i) const { return index_.data() + offset_[i]; }
   const std::int32_t* end(std::size_t i) const { return index_.data() + offset_[i + 1]; }
-  std::size_t total() const { return offset_.empty() ? 0 : offset_.back(); }
 
   // Calls visit(j) for every particle in the cells around (x, y), as of the last build.
   template <class Visit>

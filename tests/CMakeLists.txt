@@ -28,3 +28,5 @@ add_dependencies(test_water_entry coupler structure_rigid structure_fem fluid_mp
 
 add_test(NAME run_script_reports_failed_process
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/run_script_fault.sh ${CMAKE_BINARY_DIR})
+add_test(NAME run_script_stops_cleanly_on_sigterm
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/run_script_interrupt.sh ${CMAKE_BINARY_DIR})

@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "common/error.hpp"
+#include "common/interrupt.hpp"
 
 namespace mpsfem::adapter {
 
@@ -46,6 +47,7 @@ void Participant::send(wire::Envelope& env) {
 wire::Envelope& Participant::receive(wire::Envelope::BodyCase kind, double timeout) {
   Clock::time_point last = Clock::now();
   while (true) {
+    throw_if_interrupted();
     bool got = false;
     {
       std::lock_guard lock(link_mutex_);

@@ -4,6 +4,7 @@
 #include <sys/un.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstring>
 
 #include "common/error.hpp"
@@ -59,6 +60,17 @@ bool Codec::decode(const zmq::message_t& frame, wire::Envelope& env) {
 
 namespace {
 
+// Waits for input; a signal (EINTR) counts as a timeout, so that the caller sees its flag.
+bool readable(zmq::socket_t& socket, std::chrono::milliseconds timeout) {
+  zmq::pollitem_t item{socket.handle(), 0, ZMQ_POLLIN, 0};
+  try {
+    return zmq::poll(&item, 1, timeout) > 0;
+  } catch (const zmq::error_t& e) {
+    if (e.num() == EINTR) return false;
+    throw;
+  }
+}
+
 // Last messages (a stop, a goodbye) get this long to leave when a socket closes; a dead peer
 // cannot hold an exit up for longer.
 constexpr int kLingerMs = 1000;
@@ -104,8 +116,7 @@ bool Hub::send(const std::string& peer, const wire::Envelope& env) {
 
 bool Hub::receive(std::string& peer, wire::Envelope& env, bool& malformed,
                   std::chrono::milliseconds timeout) {
-  zmq::pollitem_t item{socket_.handle(), 0, ZMQ_POLLIN, 0};
-  if (zmq::poll(&item, 1, timeout) == 0) return false;
+  if (!readable(socket_, timeout)) return false;
   zmq::message_t id, frame;
   (void)socket_.recv(id);
   peer.assign(static_cast<const char*>(id.data()), id.size());
@@ -139,8 +150,7 @@ void Link::send(const wire::Envelope& env) {
 }
 
 bool Link::receive(wire::Envelope& env, std::chrono::milliseconds timeout) {
-  zmq::pollitem_t item{socket_.handle(), 0, ZMQ_POLLIN, 0};
-  if (zmq::poll(&item, 1, timeout) == 0) return false;
+  if (!readable(socket_, timeout)) return false;
   zmq::message_t frame;
   (void)socket_.recv(frame);
   if (frame.more() || !Codec::decode(frame, env))

@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cstdio>
 
+#include "common/interrupt.hpp"
+
 namespace mpsfem::transport {
 
 namespace {
@@ -86,6 +88,7 @@ void Session::route(const std::string& identity, wire::Envelope& env, bool malfo
 }
 
 void Session::pump() {
+  throw_if_interrupted();
   std::string identity;
   wire::Envelope env;
   bool malformed = false;
