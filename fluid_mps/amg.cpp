@@ -27,10 +27,13 @@ void residual(const CsrMatrix& a, const std::vector<double>& x, const std::vecto
 }  // namespace
 
 void Amg::setup(const CsrMatrix& a) {
-  levels_.resize(1);
+  // The hierarchy is rebuilt every step (the particles move) into the same Level objects, so
+  // that after the first steps no level allocates.
+  if (levels_.empty()) levels_.emplace_back();
   levels_[0].a = a;
+  used_ = 1;
   while (true) {
-    Level& fine = levels_.back();
+    Level& fine = levels_[used_ - 1];
     const std::size_t n = fine.a.rows();
     fine.inverse_diagonal.resize(n);
     for (std::size_t i = 0; i < n; ++i)
@@ -41,18 +44,18 @@ void Amg::setup(const CsrMatrix& a) {
     fine.b.resize(n);
     fine.r.resize(n);
     if (n <= kCoarsest) break;
-    Level coarse;
-    build_coarse(fine, coarse);
-    if (coarse.a.rows() * 10 > n * 9) break;  // aggregation stalled
-    levels_.push_back(std::move(coarse));
+    if (levels_.size() == used_) levels_.emplace_back();
+    build_coarse(levels_[used_ - 1], levels_[used_]);
+    if (levels_[used_].a.rows() * 10 > n * 9) break;  // aggregation stalled
+    ++used_;
   }
-  const Level& last = levels_.back();
+  const Level& last = levels_[used_ - 1];
   const std::size_t n = last.a.rows();
-  Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(n, n);
+  dense_.setZero(n, n);
   for (std::size_t i = 0; i < n; ++i)
     for (std::int64_t k = last.a.row[i]; k < last.a.row[i + 1]; ++k)
-      dense(i, last.a.col[k]) = last.a.val[k];
-  coarsest_.compute(dense);
+      dense_(i, last.a.col[k]) = last.a.val[k];
+  coarsest_.compute(dense_);
 }
 
 void Amg::build_coarse(Level& fine, Level& coarse) {
@@ -122,7 +125,7 @@ void Amg::build_coarse(Level& fine, Level& coarse) {
 void Amg::cycle(std::size_t l) {
   Level& L = levels_[l];
   const std::size_t n = L.a.rows();
-  if (l + 1 == levels_.size()) {
+  if (l + 1 == used_) {
     Eigen::Map<const Eigen::VectorXd> b(L.b.data(), n);
     Eigen::Map<Eigen::VectorXd>(L.x.data(), n) = coarsest_.solve(b);
     return;

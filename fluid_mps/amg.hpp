@@ -28,7 +28,9 @@ class Amg {
   void build_coarse(Level& fine, Level& coarse);
   void cycle(std::size_t level);
 
-  std::vector<Level> levels_;
+  std::vector<Level> levels_;  // grown once, reused by every setup
+  std::size_t used_ = 0;       // levels of the current hierarchy
+  Eigen::MatrixXd dense_;      // the coarsest matrix
   Eigen::LLT<Eigen::MatrixXd> coarsest_;
   std::vector<std::int32_t> marker_;
   std::vector<std::int32_t> members_, member_start_, cursor_;  // fine rows by aggregate

@@ -260,10 +260,12 @@ int fem_main(int argc, char** argv) {
                             mesh.segments, mesh.interface_areas.front()});
     const std::size_t m = mesh.interface.size();
     std::vector<double> displacement(2 * m), velocity(2 * m);
+    VectorXd fluid(mesh.dofs());
     for (unsigned long step = 1;; ++step) {
       const adapter::Decision d = participant.negotiate(model.stable_dt());
       if (d.stop) break;
-      const VectorXd u = newmark.displacement(), v = newmark.velocity();
+      const VectorXd& u = newmark.displacement();
+      const VectorXd& v = newmark.velocity();
       for (std::size_t i = 0; i < m; ++i)
         for (int c = 0; c < 2; ++c) {
           displacement[2 * i + c] = u[mesh.interface[i] * dpn + c];
@@ -272,7 +274,7 @@ int fem_main(int argc, char** argv) {
       participant.write_state(displacement, velocity);
       const wire::InterfaceLoad& l = participant.read_load();
       load = model.gravity_load();
-      VectorXd fluid = VectorXd::Zero(mesh.dofs());
+      fluid.setZero();
       if (l.pressure_size() == static_cast<int>(m))
         model.add_pressure_load(std::span(l.pressure().data(), m), fluid);
       else

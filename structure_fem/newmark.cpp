@@ -30,6 +30,22 @@ Newmark::Newmark(const Model& model, const Eigen::VectorXd* initial_velocity) : 
   c_ = model.rayleigh_mass() * m_ + model.rayleigh_stiffness() * k_;  // Eq. 13
   y_ = v_ = a_ = Eigen::VectorXd::Zero(k_.rows());
   if (initial_velocity) v_ = restrict(*initial_velocity);
+  publish();
+}
+
+void Newmark::restrict_into(const Eigen::VectorXd& full, Eigen::VectorXd& reduced) const {
+  reduced.resize(model_.free_dofs().size());
+  for (std::size_t i = 0; i < model_.free_dofs().size(); ++i)
+    reduced[i] = full[model_.free_dofs()[i]];
+}
+
+void Newmark::publish() {
+  y_full_.setZero(model_.mesh().dofs());
+  v_full_.setZero(model_.mesh().dofs());
+  for (std::size_t i = 0; i < model_.free_dofs().size(); ++i) {
+    y_full_[model_.free_dofs()[i]] = y_[i];
+    v_full_[model_.free_dofs()[i]] = v_[i];
+  }
 }
 
 Eigen::VectorXd Newmark::restrict(const Eigen::VectorXd& full) const {
@@ -51,7 +67,8 @@ void Newmark::step(double dt, const Eigen::VectorXd& load) {
   const double a3 = 1.0 / (2.0 * beta) - 1.0, a4 = gamma / beta - 1.0,
                a5 = dt / 2.0 * (gamma / beta - 2.0);
   const double a6 = dt * (1.0 - gamma), a7 = gamma * dt;
-  const Eigen::VectorXd f = restrict(load);
+  restrict_into(load, f_);
+  const Eigen::VectorXd& f = f_;
   if (!started_) {  // Eq. 12 at t = 0 with the first load: the initial acceleration
     Eigen::VectorXd internal;
     model_.internal_force(expand(y_), internal, nullptr);
@@ -61,6 +78,7 @@ void Newmark::step(double dt, const Eigen::VectorXd& load) {
   }
   if (model_.corotational()) {
     step_nonlinear(dt, f);
+    publish();
     return;
   }
   if (dt != factored_dt_) {  // Eq. 17
@@ -70,12 +88,14 @@ void Newmark::step(double dt, const Eigen::VectorXd& load) {
       throw UserError("structure: effective stiffness is not positive definite");
     factored_dt_ = dt;
   }
-  rhs_ = f + m_ * (a0 * y_ + a2 * v_ + a3 * a_) + c_ * (a1 * y_ + a4 * v_ + a5 * a_);  // Eq. 18
-  const Eigen::VectorXd y_new = effective_.solve(rhs_);                                // Eq. 16
-  const Eigen::VectorXd a_new = a0 * (y_new - y_) - a2 * v_ - a3 * a_;
-  v_ += a6 * a_ + a7 * a_new;  // Eq. 14
-  y_ = y_new;                  // Eq. 15 in the form solved above
-  a_ = a_new;
+  rhs_.noalias() =
+      f + m_ * (a0 * y_ + a2 * v_ + a3 * a_) + c_ * (a1 * y_ + a4 * v_ + a5 * a_);  // Eq. 18
+  y_new_ = effective_.solve(rhs_);                                                  // Eq. 16
+  a_new_ = a0 * (y_new_ - y_) - a2 * v_ - a3 * a_;
+  v_ += a6 * a_ + a7 * a_new_;  // Eq. 14
+  y_.swap(y_new_);              // Eq. 15 in the form solved above
+  a_.swap(a_new_);
+  publish();
 }
 
 void Newmark::step_nonlinear(double dt, const Eigen::VectorXd& f) {

@@ -17,8 +17,8 @@ class Newmark {
   void step(double dt, const Eigen::VectorXd& load);
 
   // Full-size displacement, velocity and acceleration (zero on fixed degrees of freedom).
-  Eigen::VectorXd displacement() const { return expand(y_); }
-  Eigen::VectorXd velocity() const { return expand(v_); }
+  const Eigen::VectorXd& displacement() const { return y_full_; }
+  const Eigen::VectorXd& velocity() const { return v_full_; }
   Eigen::VectorXd acceleration() const { return expand(a_); }
   // Kinetic plus strain energy.
   double energy() const;
@@ -26,13 +26,16 @@ class Newmark {
  private:
   void step_nonlinear(double dt, const Eigen::VectorXd& load);
   Eigen::VectorXd restrict(const Eigen::VectorXd& full) const;
+  void restrict_into(const Eigen::VectorXd& full, Eigen::VectorXd& reduced) const;
+  void publish();  // refreshes the full-size views after a step
   Eigen::VectorXd expand(const Eigen::VectorXd& reduced) const;
 
   const Model& model_;
   SparseMatrix k_, m_, c_;  // on the free degrees of freedom
   Eigen::CholmodDecomposition<SparseMatrix> effective_;
   double factored_dt_ = 0.0;
-  Eigen::VectorXd y_, v_, a_, rhs_;
+  Eigen::VectorXd y_, v_, a_, rhs_, f_, y_new_, a_new_;  // reduced; kept to avoid allocation
+  Eigen::VectorXd y_full_, v_full_;
   bool started_ = false;
 };
 
