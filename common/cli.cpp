@@ -19,7 +19,8 @@ void print_help(const ProgramInfo& info) {
   std::printf(
       "\n\n  --case FILE      case file (text-format Protocol Buffers, schema proto/case.proto)\n"
       "  --output DIR     folder for results (created if missing; default .)\n"
-      "  --endpoint URI   coupler endpoint, overriding coupling.endpoint\n");
+      "  --endpoint URI   coupler endpoint, overriding coupling.endpoint\n"
+      "  --restart DIR    resume from the checkpoints in DIR (with --restart-step K)\n");
   for (const auto& [flag, help] : info.extra_options)
     std::printf("  %-16s %s\n", flag.c_str(), help.c_str());
   std::printf("  --help           this text\n");
@@ -49,12 +50,18 @@ CommandLine parse_command_line(int argc, char** argv, const ProgramInfo& info) {
       cl.output_dir = value;
     else if (flag == "--endpoint")
       cl.endpoint = value;
+    else if (flag == "--restart")
+      cl.restart_dir = value;
+    else if (flag == "--restart-step")
+      cl.restart_step = std::stol(value);
     else if (is_extra(info, flag))
       cl.extra[flag] = value;
     else
       throw UserError("unknown option " + flag + " (see --help)");
   }
   if (cl.case_file.empty()) throw UserError("missing --case FILE (see --help)");
+  if (!cl.restart_dir.empty() && cl.restart_step < 0)
+    throw UserError("--restart needs --restart-step K");
   std::error_code ec;
   std::filesystem::create_directories(cl.output_dir, ec);
   if (ec) throw UserError("cannot create output folder " + cl.output_dir + ": " + ec.message());

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "common/case_loader.hpp"
+#include "common/checkpoint.hpp"
 #include "common/cli.hpp"
 #include "common/error.hpp"
 #include "coupler/scheme/css.hpp"
@@ -38,7 +39,12 @@ int coupler_main(int argc, char** argv) {
                  session.hello(wire::FLUID).solver_name().c_str(),
                  session.hello(wire::STRUCTURE).solver_name().c_str(), endpoint.c_str());
     scheme::Css css(cfg, session, cl.output_dir);
-    css.run();
+    if (cl.restart_dir.empty()) {
+      css.run();
+    } else {
+      const CheckpointReader r(checkpoint_path(cl.restart_dir, "coupler", cl.restart_step));
+      css.run(static_cast<unsigned long>(r.scalar("step")), r.scalar("time"));
+    }
     session.close();
   } catch (const std::exception& e) {
     session.shutdown(e.what(), true);

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "common/case_loader.hpp"
+#include "common/checkpoint.hpp"
 #include "common/cli.hpp"
 #include "common/error.hpp"
 #include "common/interrupt.hpp"
@@ -62,20 +63,26 @@ int fluid_main(int argc, char** argv) {
   std::vector<double> pressure(scene.interface_count);
   Progress progress;
   bool stepping = false;  // a failure inside a step leaves a state not worth keeping
+  bool checkpoint = false;
   try {
-    if (participant)
+    if (!cl.restart_dir.empty())
+      solver.load(CheckpointReader(checkpoint_path(cl.restart_dir, "fluid", cl.restart_step)));
+    if (participant) {
       participant->initialize({mps::kDim,
                                scene.interface_reference,
                                scene.interface_normals,
                                scene.interface_areas,
                                {},
                                cfg.fluid().l0()});
+      if (!cl.restart_dir.empty()) participant->resume(solver.steps(), solver.time());
+    }
     output.snapshot(solver);
     while (true) {
       double dt;
       if (participant) {
         const adapter::Decision d = participant->negotiate(solver.stable_dt());
         if (d.stop) break;
+        checkpoint = d.checkpoint;
         const wire::InterfaceState& state = participant->read_state();
         solver.set_body_motion(std::span(state.displacement().data(), state.displacement_size()),
                                std::span(state.velocity().data(), state.velocity_size()));
@@ -94,6 +101,11 @@ int fluid_main(int argc, char** argv) {
         const auto f = solver.body_force();
         participant->write_load(pressure, f);
         participant->advance(dt);
+        if (checkpoint) {
+          CheckpointWriter w(checkpoint_path(cl.output_dir, "fluid", participant->step()));
+          solver.save(w);
+          w.commit();
+        }
       }
       if (solver.steps() % series_every == 0) output.record(solver, dt);
       if (solver.steps() % snapshot_every == 0) output.snapshot(solver);

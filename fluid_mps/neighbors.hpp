@@ -21,6 +21,14 @@ class NeighborList {
   const std::int32_t* begin(std::size_t i) const { return index_.data() + offset_[i]; }
   const std::int32_t* end(std::size_t i) const { return index_.data() + offset_[i + 1]; }
 
+  // The lists themselves, for restart files (the viscous term of the next step reads them).
+  const std::vector<std::int64_t>& offsets() const { return offset_; }
+  const std::vector<std::int32_t>& indices() const { return index_; }
+  void restore(std::vector<std::int64_t> offsets, std::vector<std::int32_t> indices) {
+    offset_ = std::move(offsets);
+    index_ = std::move(indices);
+  }
+
   // Calls visit(j) for every particle in the cells around (x, y), as of the last build.
   template <class Visit>
   void near(double x, double y, Visit&& visit) const {

@@ -375,6 +375,42 @@ void Solver::check_health() const {
   }
 }
 
+void Solver::save(CheckpointWriter& w) const {
+  w.put("x", ps_.r[0]);
+  w.put("y", ps_.r[1]);
+  w.put("u", ps_.u[0]);
+  w.put("v", ps_.u[1]);
+  w.put("p", ps_.p);
+  w.put("n", ps_.n);
+  w.put("time", time_);
+  w.put("steps", static_cast<double>(steps_));
+  std::vector<double> list(neighbors_.offsets().begin(), neighbors_.offsets().end());
+  w.put("neighbor_offsets", list);
+  list.assign(neighbors_.indices().begin(),
+              neighbors_.indices().begin() +
+                  (neighbors_.offsets().empty() ? 0 : neighbors_.offsets().back()));
+  w.put("neighbor_indices", list);
+}
+
+void Solver::load(const CheckpointReader& r) {
+  const auto x = r.get("x");
+  if (x.size() != ps_.size())
+    throw UserError("checkpoint holds " + std::to_string(x.size()) +
+                    " particles, the case builds " + std::to_string(ps_.size()));
+  ps_.r[0] = x;
+  ps_.r[1] = r.get("y");
+  ps_.u[0] = r.get("u");
+  ps_.u[1] = r.get("v");
+  ps_.p = r.get("p");
+  ps_.n = r.get("n");
+  time_ = r.scalar("time");
+  steps_ = static_cast<unsigned long>(r.scalar("steps"));
+  const auto offsets = r.get("neighbor_offsets"), indices = r.get("neighbor_indices");
+  neighbors_.restore(std::vector<std::int64_t>(offsets.begin(), offsets.end()),
+                     std::vector<std::int32_t>(indices.begin(), indices.end()));
+  neighbors_built_ = !offsets.empty();
+}
+
 void Solver::restore_last_good() {
   const std::size_t n = ps_.size();
   for (int d = 0; d < kDim; ++d) {

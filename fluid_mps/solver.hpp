@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "case.pb.h"
+#include "common/checkpoint.hpp"
 #include "fluid_mps/model.hpp"
 #include "fluid_mps/neighbors.hpp"
 #include "fluid_mps/pressure_solver.hpp"
@@ -28,6 +29,10 @@ class Solver {
   void set_body_motion(std::span<const double> displacement, std::span<const double> velocity);
   // Advances by dt; throws UserError on a failed PPE, a NaN or a runaway particle.
   void step(double dt);
+
+  // Restart files: the particles, the step counter, time and the last neighbour lists.
+  void save(CheckpointWriter& w) const;
+  void load(const CheckpointReader& r);
 
   // Puts back the state at the start of the last step (after a failed one), for the record.
   void restore_last_good();

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "common/case_loader.hpp"
+#include "common/checkpoint.hpp"
 #include "common/cli.hpp"
 #include "common/error.hpp"
 #include "common/snapshots.hpp"
@@ -258,6 +259,11 @@ int fem_main(int argc, char** argv) {
     for (int n : mesh.interface) positions.insert(positions.end(), {mesh.x[n], mesh.y[n]});
     participant.initialize({2, positions, mesh.interface_normals, mesh.interface_areas,
                             mesh.segments, mesh.interface_areas.front()});
+    if (!cl.restart_dir.empty()) {
+      const CheckpointReader r(checkpoint_path(cl.restart_dir, "structure", cl.restart_step));
+      newmark.load(r);
+      participant.resume(static_cast<unsigned long>(cl.restart_step), r.scalar("time"));
+    }
     const std::size_t m = mesh.interface.size();
     std::vector<double> displacement(2 * m), velocity(2 * m);
     VectorXd fluid(mesh.dofs());
@@ -282,6 +288,12 @@ int fem_main(int argc, char** argv) {
       load += fluid;
       for (unsigned s = 0; s < d.subcycles; ++s) newmark.step(d.dt / d.subcycles, load);
       participant.advance(d.dt);
+      if (d.checkpoint) {
+        CheckpointWriter w(checkpoint_path(cl.output_dir, "structure", participant.step()));
+        newmark.save(w);
+        w.put("time", participant.time());
+        w.commit();
+      }
       const auto [fx, fy] = resultant(fluid);
       if (step % series_every == 0)
         recorder.record(participant.time(), newmark.displacement(), newmark.velocity(), fx, fy);

@@ -137,6 +137,25 @@ void Newmark::step_nonlinear(double dt, const Eigen::VectorXd& f) {
   v_ = v;
   a_ = a;
 }
+void Newmark::save(CheckpointWriter& w) const {
+  w.put("y", std::span<const double>(y_.data(), y_.size()));
+  w.put("v", std::span<const double>(v_.data(), v_.size()));
+  w.put("a", std::span<const double>(a_.data(), a_.size()));
+  w.put("started", started_ ? 1.0 : 0.0);
+}
+
+void Newmark::load(const CheckpointReader& r) {
+  const auto y = r.get("y"), v = r.get("v"), a = r.get("a");
+  if (y.size() != static_cast<std::size_t>(y_.size()))
+    throw UserError("checkpoint holds " + std::to_string(y.size()) +
+                    " degrees of freedom, the case builds " + std::to_string(y_.size()));
+  y_ = Eigen::Map<const Eigen::VectorXd>(y.data(), y.size());
+  v_ = Eigen::Map<const Eigen::VectorXd>(v.data(), v.size());
+  a_ = Eigen::Map<const Eigen::VectorXd>(a.data(), a.size());
+  started_ = r.scalar("started") != 0.0;
+  publish();
+}
+
 double Newmark::energy() const {
   return 0.5 * v_.dot(m_ * v_) + 0.5 * y_.dot(k_ * y_);
 }

@@ -5,6 +5,7 @@
 #include <Eigen/CholmodSupport>
 #include <memory>
 
+#include "common/checkpoint.hpp"
 #include "structure_fem/model.hpp"
 
 namespace mpsfem::fem {
@@ -20,6 +21,10 @@ class Newmark {
   const Eigen::VectorXd& displacement() const { return y_full_; }
   const Eigen::VectorXd& velocity() const { return v_full_; }
   Eigen::VectorXd acceleration() const { return expand(a_); }
+  // Restart files: the Newmark vectors and whether the first load has come.
+  void save(CheckpointWriter& w) const;
+  void load(const CheckpointReader& r);
+
   // Kinetic plus strain energy.
   double energy() const;
 

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "common/case_loader.hpp"
+#include "common/checkpoint.hpp"
 #include "common/cli.hpp"
 #include "common/error.hpp"
 #include "common/time_series.hpp"
@@ -47,13 +48,20 @@ int rigid_main(int argc, char** argv) {
   try {
     participant.initialize({2, body.reference_positions(), body.reference_normals(), body.areas(),
                             body.segments(), body.areas().front()});
+    double t0 = 0.0;
+    if (!cl.restart_dir.empty()) {
+      const CheckpointReader r(checkpoint_path(cl.restart_dir, "structure", cl.restart_step));
+      body.load(r);
+      t0 = r.scalar("time");
+      participant.resume(static_cast<unsigned long>(cl.restart_step), t0);
+    }
     TimeSeries series(
         cl.output_dir + "/structure_series.csv", cl.output_dir + "/structure.h5",
         {"t", "x", "y", "theta", "vx", "vy", "omega", "fx", "fy", "penetration", "cd"});
     const WaterEntry measures(cfg);
     std::vector<double> displacement(2 * body.nodes()), velocity(2 * body.nodes());
     Eigen::Vector3d load = Eigen::Vector3d::Zero();
-    record(series, 0.0, body, load, measures);
+    record(series, t0, body, load, measures);
     for (unsigned long step = 0;; ++step) {
       // Newmark is unconditionally stable for a rigid body: no limit of our own.
       const adapter::Decision d = participant.negotiate(std::numeric_limits<double>::infinity());
@@ -63,6 +71,12 @@ int rigid_main(int argc, char** argv) {
       load = body.resultant(participant.read_load());
       for (unsigned s = 0; s < d.subcycles; ++s) body.step(d.dt / d.subcycles, load);
       participant.advance(d.dt);
+      if (d.checkpoint) {
+        CheckpointWriter w(checkpoint_path(cl.output_dir, "structure", participant.step()));
+        body.save(w);
+        w.put("time", participant.time());
+        w.commit();
+      }
       if ((step + 1) % cfg.structure().series_every() == 0)
         record(series, participant.time(), body, load, measures);
     }

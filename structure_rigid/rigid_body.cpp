@@ -80,3 +80,22 @@ void RigidBody::step(double dt, const Eigen::Vector3d& fluid_load) {
 }
 
 }  // namespace mpsfem::rigid
+
+namespace mpsfem::rigid {
+
+void RigidBody::save(CheckpointWriter& w) const {
+  w.put("q", std::span<const double>(q_.data(), 3));
+  w.put("v", std::span<const double>(v_.data(), 3));
+  w.put("a", std::span<const double>(a_.data(), 3));
+  w.put("started", started_ ? 1.0 : 0.0);
+}
+
+void RigidBody::load(const CheckpointReader& r) {
+  const auto q = r.get("q"), v = r.get("v"), a = r.get("a");
+  q_ = Eigen::Vector3d(q.at(0), q.at(1), q.at(2));
+  v_ = Eigen::Vector3d(v.at(0), v.at(1), v.at(2));
+  a_ = Eigen::Vector3d(a.at(0), a.at(1), a.at(2));
+  started_ = r.scalar("started") != 0.0;
+}
+
+}  // namespace mpsfem::rigid

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "case.pb.h"
+#include "common/checkpoint.hpp"
 #include "coupling.pb.h"
 
 namespace mpsfem::rigid {
@@ -28,6 +29,10 @@ class RigidBody {
   Eigen::Vector3d resultant(const wire::InterfaceLoad& load) const;
   // Eqs. 14-15: one step of dt under the given fluid load (gravity is added here).
   void step(double dt, const Eigen::Vector3d& fluid_load);
+
+  // Restart files: position, velocity, acceleration and whether the first load has come.
+  void save(CheckpointWriter& w) const;
+  void load(const CheckpointReader& r);
 
   const Eigen::Vector3d& q() const { return q_; }  // x, y, theta
   const Eigen::Vector3d& v() const { return v_; }

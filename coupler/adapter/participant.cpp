@@ -106,7 +106,8 @@ Decision Participant::negotiate(double dt_max) {
   if (d.step() != step_)
     throw UserError("the coupler decided step " + std::to_string(d.step()) +
                     " while this solver is at " + std::to_string(step_));
-  return {d.dt(), role_ == wire::STRUCTURE ? std::max(1u, d.subcycles()) : 1u, d.stop()};
+  return {d.dt(), role_ == wire::STRUCTURE ? std::max(1u, d.subcycles()) : 1u, d.stop(),
+          d.checkpoint()};
 }
 
 const wire::InterfaceState& Participant::read_state() {

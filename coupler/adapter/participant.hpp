@@ -39,6 +39,7 @@ struct Decision {
   double dt = 0.0;
   unsigned subcycles = 1;
   bool stop = false;
+  bool checkpoint = false;  // write a restart file after this step
 };
 
 class Participant {
@@ -58,6 +59,11 @@ class Participant {
   void write_state(std::span<const double> displacement, std::span<const double> velocity);
   void write_load(std::span<const double> pressure, std::span<const double> total_force);
   void advance(double dt);
+  // Continues a restarted run: the next negotiation is for `step`, at `time`.
+  void resume(unsigned long step, double time) {
+    step_ = step;
+    time_ = time;
+  }
   void finalize();
   // Tells the coupler this solver failed; never throws.
   void fail(const std::string& message) noexcept;

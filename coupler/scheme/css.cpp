@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "common/checkpoint.hpp"
 #include "coupler/scheme/time_step.hpp"
 
 namespace mpsfem::scheme {
@@ -43,7 +44,7 @@ void pressure_force(const wire::Interface& iface, const double* pressure, int di
 }  // namespace
 
 Css::Css(const config::Case& cfg, transport::Session& session, const std::string& output_dir)
-    : cfg_(cfg), session_(session), dim_(2) {
+    : cfg_(cfg), output_dir_(output_dir), session_(session), dim_(2) {
   const wire::Interface& fluid = session.hello(wire::FLUID).interface();
   const wire::Interface& structure = session.hello(wire::STRUCTURE).interface();
   check_interface(fluid, wire::FLUID);
@@ -140,7 +141,7 @@ void Css::exchange_load(double time, double dt, unsigned subcycles, double step_
   series_->append(row_);
 }
 
-void Css::run() {
+void Css::run(unsigned long first_step, double time) {
   const double end_time = cfg_.end_time();
   for (wire::Role role : {wire::FLUID, wire::STRUCTURE}) {
     wire::Envelope welcome;
@@ -149,8 +150,8 @@ void Css::run() {
     welcome.mutable_welcome()->set_interface_points(session_.hello(other).interface().areas_size());
     session_.send(role, welcome);
   }
-  double time = 0.0;
-  for (unsigned long step = 0;; ++step) {
+  const int every = cfg_.coupling().checkpoint_every();
+  for (unsigned long step = first_step;; ++step) {
     const double step_start = wall_seconds();
     const wire::Envelope pf = session_.expect(wire::FLUID, wire::Envelope::kDtProposal);
     const wire::Envelope ps = session_.expect(wire::STRUCTURE, wire::Envelope::kDtProposal);
@@ -174,12 +175,19 @@ void Css::run() {
                     time_left, cfg_.coupling().time_step_rule());
     d.set_dt(sd.dt);
     d.set_subcycles(sd.subcycles);
+    d.set_checkpoint(every > 0 && (step + 1) % every == 0);
     session_.send(wire::FLUID, decision_);
     session_.send(wire::STRUCTURE, decision_);
     if (d.stop()) break;
     exchange_state();
     exchange_load(time, sd.dt, sd.subcycles, step_start);
     time += sd.dt;
+    if (d.checkpoint()) {
+      CheckpointWriter w(checkpoint_path(output_dir_, "coupler", step + 1));
+      w.put("step", static_cast<double>(step + 1));
+      w.put("time", time);
+      w.commit();
+    }
   }
   series_->flush();
 }

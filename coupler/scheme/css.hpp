@@ -21,14 +21,16 @@ class Css {
  public:
   // Builds the KFBI mapping from the participants' hellos.
   Css(const config::Case& cfg, transport::Session& session, const std::string& output_dir);
-  // Runs to end_time; throws PeerFailure (or UserError) on any fault.
-  void run();
+  // Runs to end_time from `step` at `time` (0, 0 unless restarted); writes its own restart file
+  // into `checkpoint_dir` at every step the decision flags. Throws PeerFailure (or UserError).
+  void run(unsigned long step = 0, double time = 0.0);
 
  private:
   void exchange_state();
   void exchange_load(double time, double dt, unsigned subcycles, double step_start_wall);
 
   const config::Case& cfg_;
+  std::string output_dir_;
   transport::Session& session_;
   int dim_;
   std::unique_ptr<mapping::Kfbi> kfbi_;

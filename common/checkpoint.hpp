@@ -1,0 +1,45 @@
+#pragma once
+// Restart files: named arrays of doubles in one HDF5 file, written to PATH.tmp and renamed to
+// PATH when complete, so that a file that exists is a whole checkpoint.
+#include <hdf5.h>
+
+#include <span>
+#include <string>
+#include <vector>
+
+namespace mpsfem {
+
+// DIR/checkpoint_<who>_<step>.h5, step = coupling steps completed.
+std::string checkpoint_path(const std::string& dir, const std::string& who, unsigned long step);
+
+class CheckpointWriter {
+ public:
+  explicit CheckpointWriter(std::string path);
+  ~CheckpointWriter();
+  CheckpointWriter(const CheckpointWriter&) = delete;
+  CheckpointWriter& operator=(const CheckpointWriter&) = delete;
+  void put(const std::string& name, std::span<const double> values);
+  void put(const std::string& name, double value) { put(name, std::span<const double>(&value, 1)); }
+  // Closes the file and gives it its final name.
+  void commit();
+
+ private:
+  std::string path_;
+  hid_t file_ = -1;
+};
+
+class CheckpointReader {
+ public:
+  explicit CheckpointReader(const std::string& path);
+  ~CheckpointReader();
+  CheckpointReader(const CheckpointReader&) = delete;
+  CheckpointReader& operator=(const CheckpointReader&) = delete;
+  std::vector<double> get(const std::string& name) const;
+  double scalar(const std::string& name) const { return get(name).at(0); }
+
+ private:
+  std::string path_;
+  hid_t file_ = -1;
+};
+
+}  // namespace mpsfem
