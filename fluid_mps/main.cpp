@@ -81,8 +81,15 @@ int fluid_main(int argc, char** argv) {
       double dt;
       if (participant) {
         const adapter::Decision d = participant->negotiate(solver.stable_dt());
-        if (d.stop) break;
         checkpoint = d.checkpoint;
+        if (d.stop) {
+          if (checkpoint) {  // the coupler ends the run here (a signal): a last restart file
+            CheckpointWriter w(checkpoint_path(cl.output_dir, "fluid", participant->step()));
+            solver.save(w);
+            w.commit();
+          }
+          break;
+        }
         const wire::InterfaceState& state = participant->read_state();
         solver.set_body_motion(std::span(state.displacement().data(), state.displacement_size()),
                                std::span(state.velocity().data(), state.velocity_size()));
@@ -92,7 +99,8 @@ int fluid_main(int argc, char** argv) {
         if (left <= 1e-9 * cfg.end_time()) break;
         dt = fit_to_end(solver.stable_dt(), left);
       }
-      throw_if_interrupted();
+      if (!participant)
+        throw_if_interrupted();  // coupled, the coupler ends the run at a step boundary
       stepping = true;
       solver.step(dt);
       stepping = false;

@@ -269,7 +269,15 @@ int fem_main(int argc, char** argv) {
     VectorXd fluid(mesh.dofs());
     for (unsigned long step = 1;; ++step) {
       const adapter::Decision d = participant.negotiate(model.stable_dt());
-      if (d.stop) break;
+      if (d.stop) {
+        if (d.checkpoint) {  // the coupler ends the run here (a signal): a last restart file
+          CheckpointWriter w(checkpoint_path(cl.output_dir, "structure", participant.step()));
+          newmark.save(w);
+          w.put("time", participant.time());
+          w.commit();
+        }
+        break;
+      }
       const VectorXd& u = newmark.displacement();
       const VectorXd& v = newmark.velocity();
       for (std::size_t i = 0; i < m; ++i)

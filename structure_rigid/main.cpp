@@ -65,7 +65,15 @@ int rigid_main(int argc, char** argv) {
     for (unsigned long step = 0;; ++step) {
       // Newmark is unconditionally stable for a rigid body: no limit of our own.
       const adapter::Decision d = participant.negotiate(std::numeric_limits<double>::infinity());
-      if (d.stop) break;
+      if (d.stop) {
+        if (d.checkpoint) {  // the coupler ends the run here (a signal): a last restart file
+          CheckpointWriter w(checkpoint_path(cl.output_dir, "structure", participant.step()));
+          body.save(w);
+          w.put("time", participant.time());
+          w.commit();
+        }
+        break;
+      }
       body.interface_state(displacement, velocity);
       participant.write_state(displacement, velocity);
       load = body.resultant(participant.read_load());

@@ -3,7 +3,6 @@
 #include <chrono>
 
 #include "common/error.hpp"
-#include "common/interrupt.hpp"
 
 namespace mpsfem::adapter {
 
@@ -47,7 +46,8 @@ void Participant::send(wire::Envelope& env) {
 wire::Envelope& Participant::receive(wire::Envelope::BodyCase kind, double timeout) {
   Clock::time_point last = Clock::now();
   while (true) {
-    throw_if_interrupted();
+    // A signal does not end a coupled participant here: the coupler, signalled too, ends the run
+    // at the next step boundary with restart files; if it is gone, the silence timeout below does.
     bool got = false;
     {
       std::lock_guard lock(link_mutex_);

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "common/checkpoint.hpp"
+#include "common/interrupt.hpp"
 #include "coupler/scheme/time_step.hpp"
 
 namespace mpsfem::scheme {
@@ -141,7 +142,16 @@ void Css::exchange_load(double time, double dt, unsigned subcycles, double step_
   series_->append(row_);
 }
 
+void Css::write_checkpoint() const {
+  CheckpointWriter w(checkpoint_path(output_dir_, "coupler", completed_));
+  w.put("step", static_cast<double>(completed_));
+  w.put("time", time_);
+  w.commit();
+}
+
 void Css::run(unsigned long first_step, double time) {
+  completed_ = first_step;
+  time_ = time;
   const double end_time = cfg_.end_time();
   for (wire::Role role : {wire::FLUID, wire::STRUCTURE}) {
     wire::Envelope welcome;
@@ -169,25 +179,30 @@ void Css::run(unsigned long first_step, double time) {
     d.set_step(step);
     d.set_time(time);
     // Stop when what is left is round-off of the last step.
-    d.set_stop(time_left <= 1e-9 * end_time);
+    // A signal ends the run at this step boundary, where all three can write restart files.
+    const bool signalled = interrupted();
+    d.set_stop(time_left <= 1e-9 * end_time || signalled);
     const StepDecision sd =
         decide_step(pf.dt_proposal().dt_max(), ps.dt_proposal().dt_max(), cfg_.coupling().max_dt(),
                     time_left, cfg_.coupling().time_step_rule());
     d.set_dt(sd.dt);
     d.set_subcycles(sd.subcycles);
-    d.set_checkpoint(every > 0 && (step + 1) % every == 0);
+    d.set_checkpoint(every > 0 && (signalled || (step + 1) % every == 0));
     session_.send(wire::FLUID, decision_);
     session_.send(wire::STRUCTURE, decision_);
+    if (signalled) {
+      if (d.checkpoint()) write_checkpoint();
+      series_->flush();
+      throw UserError("interrupted at step " + std::to_string(step) + ", t = " +
+                      std::to_string(time) + (d.checkpoint() ? " (restart files written)" : ""));
+    }
     if (d.stop()) break;
     exchange_state();
     exchange_load(time, sd.dt, sd.subcycles, step_start);
     time += sd.dt;
-    if (d.checkpoint()) {
-      CheckpointWriter w(checkpoint_path(output_dir_, "coupler", step + 1));
-      w.put("step", static_cast<double>(step + 1));
-      w.put("time", time);
-      w.commit();
-    }
+    completed_ = step + 1;
+    time_ = time;
+    if (d.checkpoint()) write_checkpoint();
   }
   series_->flush();
 }

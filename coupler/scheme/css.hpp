@@ -24,6 +24,8 @@ class Css {
   // Runs to end_time from `step` at `time` (0, 0 unless restarted); writes its own restart file
   // into `checkpoint_dir` at every step the decision flags. Throws PeerFailure (or UserError).
   void run(unsigned long step = 0, double time = 0.0);
+  // Writes the coupler's restart file for the steps completed so far.
+  void write_checkpoint() const;
 
  private:
   void exchange_state();
@@ -31,6 +33,8 @@ class Css {
 
   const config::Case& cfg_;
   std::string output_dir_;
+  unsigned long completed_ = 0;  // coupling steps completed
+  double time_ = 0.0;
   transport::Session& session_;
   int dim_;
   std::unique_ptr<mapping::Kfbi> kfbi_;

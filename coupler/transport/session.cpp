@@ -88,7 +88,6 @@ void Session::route(const std::string& identity, wire::Envelope& env, bool malfo
 }
 
 void Session::pump() {
-  throw_if_interrupted();
   std::string identity;
   wire::Envelope env;
   bool malformed = false;
@@ -113,6 +112,7 @@ void Session::pump() {
 void Session::accept() {
   const Clock::time_point start = Clock::now();
   while (!peer(wire::FLUID).joined || !peer(wire::STRUCTURE).joined) {
+    throw_if_interrupted();
     if (seconds_since(start) > timing_.connect_timeout) {
       const wire::Role missing = peer(wire::FLUID).joined ? wire::STRUCTURE : wire::FLUID;
       throw PeerFailure(missing, std::string("no ") + role_name(missing) +

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "common/case_loader.hpp"
+#include "common/checkpoint.hpp"
 #include "common/cli.hpp"
 #include "coupler/adapter/participant.hpp"
 
@@ -36,16 +37,29 @@ int standin_main(int argc, char** argv) {
                          {k.heartbeat_interval(), k.participant_timeout(), k.connect_timeout()});
   try {
     p.initialize({2, x0, normals, areas, {}, l0});
+    if (!cl.restart_dir.empty()) {  // the stand-in has no state beyond its clock
+      const CheckpointReader r(checkpoint_path(cl.restart_dir, "fluid", cl.restart_step));
+      p.resume(static_cast<unsigned long>(cl.restart_step), r.scalar("time"));
+    }
+    auto save = [&] {
+      CheckpointWriter w(checkpoint_path(cl.output_dir, "fluid", p.step()));
+      w.put("time", p.time());
+      w.commit();
+    };
     std::vector<double> pressure(n);
     while (true) {
       const adapter::Decision d =
           p.negotiate(cfg.fluid().fixed_dt() > 0 ? cfg.fluid().fixed_dt() : k.max_dt());
-      if (d.stop) break;
+      if (d.stop) {
+        if (d.checkpoint) save();
+        break;
+      }
       const wire::InterfaceState& s = p.read_state();
       for (int i = 0; i < n; ++i)
         pressure[i] = rho * g * std::fmax(0.0, level - (x0[2 * i + 1] + s.displacement(2 * i + 1)));
       p.write_load(pressure, {});
       p.advance(d.dt);
+      if (d.checkpoint) save();
     }
     p.finalize();
   } catch (const std::exception& e) {
