@@ -130,15 +130,20 @@ void Amg::cycle(std::size_t l) {
     Eigen::Map<Eigen::VectorXd>(L.x.data(), n) = coarsest_.solve(b);
     return;
   }
-  std::fill(L.x.begin(), L.x.end(), 0.0);
-  auto smooth = [&] {
+  // From the zero initial guess the first sweep's residual is b itself: one product saved.
+  auto smooth = [&](bool from_zero) {
     for (int s = 0; s < kSweeps; ++s) {
+      if (from_zero && s == 0) {
+#pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) L.x[i] = kOmega * L.inverse_diagonal[i] * L.b[i];
+        continue;
+      }
       residual(L.a, L.x, L.b, L.r);
 #pragma omp parallel for schedule(static)
       for (std::size_t i = 0; i < n; ++i) L.x[i] += kOmega * L.inverse_diagonal[i] * L.r[i];
     }
   };
-  smooth();
+  smooth(true);
   residual(L.a, L.x, L.b, L.r);
   Level& C = levels_[l + 1];
   std::fill(C.b.begin(), C.b.end(), 0.0);
@@ -147,7 +152,7 @@ void Amg::cycle(std::size_t l) {
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i)
     L.x[i] += kOverCorrection * C.x[L.aggregate[i]];  // prolongation
-  smooth();
+  smooth(false);
 }
 
 void Amg::apply(const std::vector<double>& r, std::vector<double>& z) {
