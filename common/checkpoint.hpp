@@ -28,6 +28,15 @@ class CheckpointWriter {
   hid_t file_ = -1;
 };
 
+// Writes DIR/checkpoint_<who>_<step>.h5 with what fill(writer) puts in it, atomically.
+template <class Fill>
+void write_checkpoint(const std::string& dir, const std::string& who, unsigned long step,
+                      Fill&& fill) {
+  CheckpointWriter w(checkpoint_path(dir, who, step));
+  fill(w);
+  w.commit();
+}
+
 class CheckpointReader {
  public:
   explicit CheckpointReader(const std::string& path);

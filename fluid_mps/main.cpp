@@ -64,6 +64,10 @@ int fluid_main(int argc, char** argv) {
   Progress progress;
   bool stepping = false;  // a failure inside a step leaves a state not worth keeping
   bool checkpoint = false;
+  auto save = [&] {
+    write_checkpoint(cl.output_dir, "fluid", participant->step(),
+                     [&](CheckpointWriter& w) { solver.save(w); });
+  };
   try {
     if (!cl.restart_dir.empty())
       solver.load(CheckpointReader(checkpoint_path(cl.restart_dir, "fluid", cl.restart_step)));
@@ -83,11 +87,7 @@ int fluid_main(int argc, char** argv) {
         const adapter::Decision d = participant->negotiate(solver.stable_dt());
         checkpoint = d.checkpoint;
         if (d.stop) {
-          if (checkpoint) {  // the coupler ends the run here (a signal): a last restart file
-            CheckpointWriter w(checkpoint_path(cl.output_dir, "fluid", participant->step()));
-            solver.save(w);
-            w.commit();
-          }
+          if (checkpoint) save();  // the coupler ends the run here (a signal): a last one
           break;
         }
         const wire::InterfaceState& state = participant->read_state();
@@ -109,11 +109,7 @@ int fluid_main(int argc, char** argv) {
         const auto f = solver.body_force();
         participant->write_load(pressure, f);
         participant->advance(dt);
-        if (checkpoint) {
-          CheckpointWriter w(checkpoint_path(cl.output_dir, "fluid", participant->step()));
-          solver.save(w);
-          w.commit();
-        }
+        if (checkpoint) save();
       }
       if (solver.steps() % series_every == 0) output.record(solver, dt);
       if (solver.steps() % snapshot_every == 0) output.snapshot(solver);

@@ -38,12 +38,8 @@ void Output::snapshot(const Solver& s) {
   const Particles& ps = s.particles();
   const std::size_t n = ps.size();
   snapshots_.begin(s.time(), n);
-  snapshots_.write("x", ps.r[0]);
-  snapshots_.write("y", ps.r[1]);
-  snapshots_.write("u", ps.u[0]);
-  snapshots_.write("v", ps.u[1]);
-  snapshots_.write("p", ps.p);
-  snapshots_.write("n", ps.n);
+  for_each_state_field(
+      ps, [&](const char* name, const std::vector<double>& v) { snapshots_.write(name, v); });
   ints_.resize(n);
   for (std::size_t i = 0; i < n; ++i) ints_[i] = static_cast<int>(ps.kind[i]);
   snapshots_.write("kind", ints_);

@@ -41,4 +41,16 @@ struct Particles {
   }
 };
 
+// The per-particle fields that make up the state, by name, for snapshots and restart files:
+// f(name, vector) for position, velocity, pressure and number density.
+template <class P, class F>
+void for_each_state_field(P& ps, F&& f) {
+  f("x", ps.r[0]);
+  f("y", ps.r[1]);
+  f("u", ps.u[0]);
+  f("v", ps.u[1]);
+  f("p", ps.p);
+  f("n", ps.n);
+}
+
 }  // namespace mpsfem::mps

@@ -376,12 +376,8 @@ void Solver::check_health() const {
 }
 
 void Solver::save(CheckpointWriter& w) const {
-  w.put("x", ps_.r[0]);
-  w.put("y", ps_.r[1]);
-  w.put("u", ps_.u[0]);
-  w.put("v", ps_.u[1]);
-  w.put("p", ps_.p);
-  w.put("n", ps_.n);
+  for_each_state_field(ps_,
+                       [&](const char* name, const std::vector<double>& v) { w.put(name, v); });
   w.put("time", time_);
   w.put("steps", static_cast<double>(steps_));
   std::vector<double> list(neighbors_.offsets().begin(), neighbors_.offsets().end());
@@ -393,16 +389,13 @@ void Solver::save(CheckpointWriter& w) const {
 }
 
 void Solver::load(const CheckpointReader& r) {
-  const auto x = r.get("x");
-  if (x.size() != ps_.size())
-    throw UserError("checkpoint holds " + std::to_string(x.size()) +
-                    " particles, the case builds " + std::to_string(ps_.size()));
-  ps_.r[0] = x;
-  ps_.r[1] = r.get("y");
-  ps_.u[0] = r.get("u");
-  ps_.u[1] = r.get("v");
-  ps_.p = r.get("p");
-  ps_.n = r.get("n");
+  const std::size_t n = ps_.size();
+  for_each_state_field(ps_, [&](const char* name, std::vector<double>& v) {
+    v = r.get(name);
+    if (v.size() != n)
+      throw UserError("checkpoint holds " + std::to_string(v.size()) + " values of " + name +
+                      ", the case builds " + std::to_string(n) + " particles");
+  });
   time_ = r.scalar("time");
   steps_ = static_cast<unsigned long>(r.scalar("steps"));
   const auto offsets = r.get("neighbor_offsets"), indices = r.get("neighbor_indices");

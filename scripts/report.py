@@ -31,6 +31,16 @@ def case_value(run, field):
     return None
 
 
+def finish(fig, ax, path, xlabel, ylabel):
+    """Labels, legend and a PNG: the same for every figure of the report."""
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+
+
 def campbell_weynberg(s_over_d):
     return 5.15 / (1 + 19 * s_over_d) + 0.55 * s_over_d
 
@@ -56,11 +66,7 @@ def main(argv):
         fig, ax = plt.subplots(figsize=(6, 4))
         for n, s in entry.items():
             ax.plot(s["t"], s["penetration"], label=n)
-        ax.set_xlabel("t after the start of the run (s)")
-        ax.set_ylabel("penetration (m)")
-        ax.legend(fontsize=7)
-        fig.tight_layout()
-        fig.savefig(os.path.join(to, "penetration.png"), dpi=90)
+        finish(fig, ax, os.path.join(to, "penetration.png"), "t after the start of the run (s)", "penetration (m)")
         lines += ["## Penetration depth", "", "![penetration](penetration.png)", ""]
 
         fig, ax = plt.subplots(figsize=(6, 4))
@@ -76,11 +82,7 @@ def main(argv):
         ax.axhline(2 * math.pi, color="gray", lw=0.8, label="Wagner, s -> 0")
         ax.set_xlim(0, 0.5)
         ax.set_ylim(0, 10)
-        ax.set_xlabel("s / D")
-        ax.set_ylabel("Cs = F / (0.5 rho V(t)^2 D)")
-        ax.legend(fontsize=7)
-        fig.tight_layout()
-        fig.savefig(os.path.join(to, "force_coefficient.png"), dpi=90)
+        finish(fig, ax, os.path.join(to, "force_coefficient.png"), "s / D", "Cs = F / (0.5 rho V(t)^2 D)")
         lines += ["## Slamming force coefficient", "", "![force coefficient](force_coefficient.png)", "",
                   "| run | peak Cs (with V0) | s/D at peak | final penetration (m) |", "|---|---|---|---|"]
         for n, s in entry.items():
@@ -94,11 +96,7 @@ def main(argv):
         for n, s in rings.items():
             ax.plot(s["t"], [1e3 * v for v in s["d_vertical"]], label=n + " vertical")
             ax.plot(s["t"], [1e3 * v for v in s["d_horizontal"]], "--", label=n + " horizontal")
-        ax.set_xlabel("t (s)")
-        ax.set_ylabel("change of diameter (mm)")
-        ax.legend(fontsize=7)
-        fig.tight_layout()
-        fig.savefig(os.path.join(to, "diameters.png"), dpi=90)
+        finish(fig, ax, os.path.join(to, "diameters.png"), "t (s)", "change of diameter (mm)")
         lines += ["## Shell diameters", "", "![diameters](diameters.png)", ""]
 
     # Peak force coefficient against Young's modulus (Fig. 13) and peak diameter change against
@@ -112,11 +110,7 @@ def main(argv):
                  and "half_buoyant" in n and "fall" not in n]
         if rigid:
             ax.axhline(rigid[0], color="k", ls="--", label="rigid")
-        ax.set_xlabel("E (GPa)")
-        ax.set_ylabel("peak Cs")
-        ax.legend(fontsize=7)
-        fig.tight_layout()
-        fig.savefig(os.path.join(to, "peak_force_vs_modulus.png"), dpi=90)
+        finish(fig, ax, os.path.join(to, "peak_force_vs_modulus.png"), "E (GPa)", "peak Cs")
         lines += ["## Peak force coefficient against Young's modulus", "",
                   "![peak force](peak_force_vs_modulus.png)", ""]
     speeds = []
@@ -144,11 +138,7 @@ def main(argv):
                 pts = [tuple(map(float, l.split(","))) for l in f if l[0].isdigit()]
             ax.plot([p[0] for p in pts], [p[1] for p in pts], "ko", label="Koshizuka & Oka 1996")
         ax.set_xlim(0, 3.2)
-        ax.set_xlabel("T = t sqrt(2 g / L)")
-        ax.set_ylabel("Z = x / L")
-        ax.legend(fontsize=7)
-        fig.tight_layout()
-        fig.savefig(os.path.join(to, "surge_front.png"), dpi=90)
+        finish(fig, ax, os.path.join(to, "surge_front.png"), "T = t sqrt(2 g / L)", "Z = x / L")
         lines += ["## Dam-break surge front", "", "![surge front](surge_front.png)", ""]
 
     with open(os.path.join(to, "report.md"), "w") as f:

@@ -267,15 +267,16 @@ int fem_main(int argc, char** argv) {
     const std::size_t m = mesh.interface.size();
     std::vector<double> displacement(2 * m), velocity(2 * m);
     VectorXd fluid(mesh.dofs());
+    auto save = [&] {
+      write_checkpoint(cl.output_dir, "structure", participant.step(), [&](CheckpointWriter& w) {
+        newmark.save(w);
+        w.put("time", participant.time());
+      });
+    };
     for (unsigned long step = 1;; ++step) {
       const adapter::Decision d = participant.negotiate(model.stable_dt());
       if (d.stop) {
-        if (d.checkpoint) {  // the coupler ends the run here (a signal): a last restart file
-          CheckpointWriter w(checkpoint_path(cl.output_dir, "structure", participant.step()));
-          newmark.save(w);
-          w.put("time", participant.time());
-          w.commit();
-        }
+        if (d.checkpoint) save();  // the coupler ends the run here (a signal): a last one
         break;
       }
       const VectorXd& u = newmark.displacement();
@@ -296,12 +297,7 @@ int fem_main(int argc, char** argv) {
       load += fluid;
       for (unsigned s = 0; s < d.subcycles; ++s) newmark.step(d.dt / d.subcycles, load);
       participant.advance(d.dt);
-      if (d.checkpoint) {
-        CheckpointWriter w(checkpoint_path(cl.output_dir, "structure", participant.step()));
-        newmark.save(w);
-        w.put("time", participant.time());
-        w.commit();
-      }
+      if (d.checkpoint) save();
       const auto [fx, fy] = resultant(fluid);
       if (step % series_every == 0)
         recorder.record(participant.time(), newmark.displacement(), newmark.velocity(), fx, fy);

@@ -62,16 +62,17 @@ int rigid_main(int argc, char** argv) {
     std::vector<double> displacement(2 * body.nodes()), velocity(2 * body.nodes());
     Eigen::Vector3d load = Eigen::Vector3d::Zero();
     record(series, t0, body, load, measures);
+    auto save = [&] {
+      write_checkpoint(cl.output_dir, "structure", participant.step(), [&](CheckpointWriter& w) {
+        body.save(w);
+        w.put("time", participant.time());
+      });
+    };
     for (unsigned long step = 0;; ++step) {
       // Newmark is unconditionally stable for a rigid body: no limit of our own.
       const adapter::Decision d = participant.negotiate(std::numeric_limits<double>::infinity());
       if (d.stop) {
-        if (d.checkpoint) {  // the coupler ends the run here (a signal): a last restart file
-          CheckpointWriter w(checkpoint_path(cl.output_dir, "structure", participant.step()));
-          body.save(w);
-          w.put("time", participant.time());
-          w.commit();
-        }
+        if (d.checkpoint) save();  // the coupler ends the run here (a signal): a last one
         break;
       }
       body.interface_state(displacement, velocity);
@@ -79,12 +80,7 @@ int rigid_main(int argc, char** argv) {
       load = body.resultant(participant.read_load());
       for (unsigned s = 0; s < d.subcycles; ++s) body.step(d.dt / d.subcycles, load);
       participant.advance(d.dt);
-      if (d.checkpoint) {
-        CheckpointWriter w(checkpoint_path(cl.output_dir, "structure", participant.step()));
-        body.save(w);
-        w.put("time", participant.time());
-        w.commit();
-      }
+      if (d.checkpoint) save();
       if ((step + 1) % cfg.structure().series_every() == 0)
         record(series, participant.time(), body, load, measures);
     }

@@ -42,9 +42,8 @@ int standin_main(int argc, char** argv) {
       p.resume(static_cast<unsigned long>(cl.restart_step), r.scalar("time"));
     }
     auto save = [&] {
-      CheckpointWriter w(checkpoint_path(cl.output_dir, "fluid", p.step()));
-      w.put("time", p.time());
-      w.commit();
+      write_checkpoint(cl.output_dir, "fluid", p.step(),
+                       [&](CheckpointWriter& w) { w.put("time", p.time()); });
     };
     std::vector<double> pressure(n);
     while (true) {
