@@ -72,13 +72,18 @@ void NeighborList::build(const Particles& ps) {
 
 void NeighborList::cell_order(const Particles& ps, std::size_t first, std::size_t last,
                               std::vector<std::int32_t>& order) {
-  order.resize(last - first);
-  for (std::size_t i = first; i < last; ++i) order[i - first] = static_cast<std::int32_t>(i);
+  // Counting sort by cell (stable, like the build's): no allocation once the arrays have grown.
   particle_cell_.resize(ps.size());
-  for (std::size_t i = first; i < last; ++i) particle_cell_[i] = cell_of(ps.r[0][i], ps.r[1][i]);
-  std::stable_sort(order.begin(), order.end(), [&](std::int32_t a, std::int32_t b) {
-    return particle_cell_[a] < particle_cell_[b];
-  });
+  cell_start_.assign(static_cast<std::size_t>(nx_) * ny_ + 1, 0);
+  for (std::size_t i = first; i < last; ++i) {
+    particle_cell_[i] = cell_of(ps.r[0][i], ps.r[1][i]);
+    ++cell_start_[particle_cell_[i] + 1];
+  }
+  for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
+  count_.assign(cell_start_.begin(), cell_start_.end() - 1);
+  order.resize(last - first);
+  for (std::size_t i = first; i < last; ++i)
+    order[count_[particle_cell_[i]]++] = static_cast<std::int32_t>(i);
 }
 
 }  // namespace mpsfem::mps

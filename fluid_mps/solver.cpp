@@ -313,17 +313,10 @@ void Solver::reorder_fluid() {
   neighbors_.cell_order(ps_, ps_.first_fluid, ps_.size(), order_);
   const std::size_t first = ps_.first_fluid, count = order_.size();
   reorder_buffer_.resize(count);
-  auto permute = [&](auto& v) {
-    for (std::size_t k = 0; k < count; ++k) reorder_buffer_[k] = static_cast<double>(v[order_[k]]);
-    for (std::size_t k = 0; k < count; ++k)
-      v[first + k] = static_cast<std::remove_reference_t<decltype(v[0])>>(reorder_buffer_[k]);
-  };
-  for (int d = 0; d < kDim; ++d) {
-    permute(ps_.r[d]);
-    permute(ps_.u[d]);
-  }
-  permute(ps_.p);
-  permute(ps_.n);
+  for_each_state_field(ps_, [&](const char*, std::vector<double>& v) {
+    for (std::size_t k = 0; k < count; ++k) reorder_buffer_[k] = v[order_[k]];
+    std::copy(reorder_buffer_.begin(), reorder_buffer_.end(), v.begin() + first);
+  });
   // kind, surface and parent are uniform over the fluid range, or recomputed each step.
 }
 
