@@ -3,6 +3,7 @@
 #include <google/protobuf/io/tokenizer.h>
 #include <google/protobuf/text_format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -163,8 +164,20 @@ void check_fluid(const Checker& c, const Section& fluid, bool coupled) {
     c.require(probe, "name");
     c.child(probe, "point", true);
   }
+  for (int i = 0; i < c.count(fluid, "gauges"); ++i) {
+    const Section gauge = c.element(fluid, "gauges", i);
+    c.require(gauge, "name");
+    c.require(gauge, "x");
+  }
   const auto& f = static_cast<const config::Fluid&>(*fluid.msg);
   if (!coupled || f.has_tank()) check_rectangle(c, c.child(fluid, "tank", true));
+  for (int i = 0; i < c.count(fluid, "obstacles"); ++i) {
+    const Section block = c.element(fluid, "obstacles", i);
+    check_rectangle(c, block);
+    const auto& o = static_cast<const config::Rectangle&>(*block.msg);
+    if (std::min(o.upper().x() - o.lower().x(), o.upper().y() - o.lower().y()) < f.l0())
+      c.fail(block.line, block.path, "is thinner than fluid.l0");
+  }
   if (c.count(fluid, "water") == 0)
     c.fail(fluid.line, fluid.path + ".water", "at least one block is required");
   for (int i = 0; i < c.count(fluid, "water"); ++i) {
@@ -186,10 +199,22 @@ void check_rigid(const Checker& c, const Section& rigid) {
   c.range(rigid, "surface_nodes", 3, 1e7, true, "a closed surface needs at least 3 nodes");
 }
 
-void check_fem(const Checker& c, const Section& fem, bool has_body) {
+// The field is not set (it is taken from `source` instead).
+void absent(const Checker& c, const Section& s, const char* name, const std::string& source) {
+  const pb::FieldDescriptor* fd = s.msg->GetDescriptor()->FindFieldByName(name);
+  if (s.msg->GetReflection()->HasField(*s.msg, fd))
+    c.fail(Checker::line_of(s, fd, -1), s.path + "." + name,
+           "is given by " + source + "; leave it out");
+}
+
+void check_fem(const Checker& c, const Section& fem, const config::Body* body) {
+  const bool plate = body && body->has_plate();
   c.positive(fem, "youngs_modulus");
   c.positive(fem, "density");
-  c.positive(fem, "thickness");
+  if (plate)
+    absent(c, fem, "thickness", "body.plate.thickness");
+  else
+    c.positive(fem, "thickness");
   c.range(fem, "poisson_ratio", -1.0, 0.5, false, "must lie in (-1, 0.5)");
   c.require(fem, "elements");
   c.range(fem, "elements", 1, 1e7, true, "must be at least 1");
@@ -208,13 +233,21 @@ void check_fem(const Checker& c, const Section& fem, bool has_body) {
   if (f.has_ring() == f.has_beam())
     c.fail(fem.line, fem.path, "needs exactly one geometry: ring {} or beam {...}");
   if (f.has_ring()) {
-    if (!has_body) c.fail(fem.line, fem.path + ".ring", "needs body.circle for its outer radius");
+    if (!body || !body->has_circle())
+      c.fail(fem.line, fem.path + ".ring", "needs body.circle for its outer radius");
     c.range(fem, "elements", 3, 1e7, true, "a ring needs at least 3 elements");
   } else {
     const Section beam = c.child(fem, "beam", true);
-    c.child(beam, "root", true);
-    c.positive(beam, "length");
+    if (plate) {
+      for (const char* name : {"root", "length", "angle"})
+        absent(c, beam, name, std::string("body.plate.") + name);
+    } else {
+      c.child(beam, "root", true);
+      c.positive(beam, "length");
+    }
   }
+  if (body && body->has_plate() && !f.has_beam())
+    c.fail(fem.line, fem.path, "body.plate is coupled to a beam {}, not a ring");
   if ((f.damping_ratio_1() > 0 || f.damping_ratio_2() > 0) &&
       !(f.damping_frequency_1() > 0 && f.damping_frequency_2() > 0 &&
         f.damping_frequency_1() != f.damping_frequency_2()))
@@ -274,16 +307,32 @@ config::Case parse_case(const std::string& text, const std::string& path) {
     if (cfg.structure().solver() == "structure_rigid" || cfg.structure().has_rigid())
       check_rigid(c, c.child(structure, "rigid", true));
     if (cfg.structure().solver() == "structure_fem" || cfg.structure().has_fem())
-      check_fem(c, c.child(structure, "fem", true), cfg.has_body());
+      check_fem(c, c.child(structure, "fem", true), cfg.has_body() ? &cfg.body() : nullptr);
+    if (cfg.structure().solver() == "structure_rigid" && cfg.has_body() && !cfg.body().has_circle())
+      c.fail(structure.line, structure.path + ".solver = \"structure_rigid\"",
+             "needs body.circle (a rigid plate is not implemented)");
   }
   if (cfg.has_body()) {
     const Section body = c.child(root, "body", true);
-    const Section circle = c.child(body, "circle", true);
-    c.child(circle, "center", true);
-    c.positive(circle, "radius");
-    if (cfg.has_fluid() && cfg.body().circle().radius() < cfg.fluid().l0())
-      c.fail(Checker::line_of(circle, circle.msg->GetDescriptor()->FindFieldByName("radius"), -1),
-             circle.path + ".radius", "is smaller than fluid.l0");
+    const double l0 = cfg.has_fluid() ? cfg.fluid().l0() : 0.0;
+    auto at_least_l0 = [&](const Section& s, const char* name, double v) {
+      if (v < l0)
+        c.fail(Checker::line_of(s, s.msg->GetDescriptor()->FindFieldByName(name), -1),
+               s.path + "." + name, "is smaller than fluid.l0");
+    };
+    if (cfg.body().has_plate()) {
+      const Section plate = c.child(body, "plate", true);
+      c.child(plate, "root", true);
+      c.positive(plate, "length");
+      c.positive(plate, "thickness");
+      at_least_l0(plate, "thickness", cfg.body().plate().thickness());
+      at_least_l0(plate, "length", cfg.body().plate().length());
+    } else {
+      const Section circle = c.child(body, "circle", true);
+      c.child(circle, "center", true);
+      c.positive(circle, "radius");
+      at_least_l0(circle, "radius", cfg.body().circle().radius());
+    }
   }
   if (coupled) {
     check_coupling(c, c.child(root, "coupling", true));

@@ -12,7 +12,7 @@ namespace mpsfem {
 
 struct WaterEntry {
   explicit WaterEntry(const config::Case& cfg) {
-    if (!cfg.has_fluid() || !cfg.has_body()) return;
+    if (!cfg.has_fluid() || !cfg.has_body() || !cfg.body().has_circle()) return;
     for (const auto& w : cfg.fluid().water()) level = std::max(level, w.upper().y());
     radius = cfg.body().circle().radius();
     const double v0 =

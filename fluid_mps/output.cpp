@@ -7,6 +7,7 @@ Output::Output(const config::Case& cfg, const std::string& dir)
   std::vector<std::string> columns = {"t", "dt", "ppe_iterations", "ppe_residual", "u_max"};
   for (const config::Probe& p : cfg.fluid().probes()) columns.push_back("p_" + p.name());
   if (cfg.fluid().track_front()) columns.push_back("front_x");
+  for (const config::LevelGauge& g : cfg.fluid().gauges()) columns.push_back("level_" + g.name());
   if (cfg.has_body()) {
     columns.push_back("fx_" + cfg.body().name());
     columns.push_back("fy_" + cfg.body().name());
@@ -26,6 +27,7 @@ void Output::record(const Solver& s, double dt) {
   for (const config::Probe& p : cfg_.fluid().probes())
     row_[c++] = s.probe_pressure(p.point().x(), p.point().y());
   if (cfg_.fluid().track_front()) row_[c++] = s.front_x();
+  for (const config::LevelGauge& g : cfg_.fluid().gauges()) row_[c++] = s.level(g.x());
   if (cfg_.has_body()) {
     const auto f = s.body_force();
     row_[c++] = f[0];

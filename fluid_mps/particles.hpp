@@ -22,13 +22,17 @@ struct Particles {
   std::vector<double> n;                       // particle number density (Eq. 9)
   std::vector<Kind> kind;
   std::vector<std::uint8_t> surface;  // free-surface flag (Eqs. 10-11)
-  std::vector<std::int32_t> parent;   // ghosts of a body: the wall particle they follow
+  // Ghosts of a body move with two of its wall particles, a and b: displacement
+  // (1 - w) d_a + w d_b, exact for a rigid motion of the segment between them.
+  std::vector<std::int32_t> parent_a, parent_b;
+  std::vector<double> parent_weight;
   std::size_t first_body = 0, first_fluid = 0;
 
   std::size_t size() const { return p.size(); }
   std::size_t body_count() const { return first_fluid - first_body; }
 
-  void add(Kind k, const std::array<double, kDim>& position, std::int32_t parent_index = -1) {
+  void add(Kind k, const std::array<double, kDim>& position, std::int32_t a = -1,
+           std::int32_t b = -1, double w = 0.0) {
     for (int d = 0; d < kDim; ++d) {
       r[d].push_back(position[d]);
       u[d].push_back(0.0);
@@ -37,7 +41,9 @@ struct Particles {
     n.push_back(0.0);
     kind.push_back(k);
     surface.push_back(0);
-    parent.push_back(parent_index);
+    parent_a.push_back(a);
+    parent_b.push_back(b < 0 ? a : b);
+    parent_weight.push_back(w);
   }
 };
 

@@ -12,6 +12,8 @@ namespace {
 
 constexpr int kBoundaryLayers = 3;  // one wall layer, two ghost layers
 
+using Point = std::array<double, kDim>;
+
 // Lattice points outside the tank's inner faces (sides and floor; the top is open), layer k
 // at (k + 1/2) l0 from the face: k = 0 wall, k = 1, 2 ghosts.
 void add_tank(const config::Rectangle& tank, double l0, Particles& ps) {
@@ -27,6 +29,113 @@ void add_tank(const config::Rectangle& tank, double l0, Particles& ps) {
     }
 }
 
+// Points per side of a solid: the side's length over l0, rounded, and at least `minimum`.
+int count(double length, double l0, int minimum) {
+  return std::max(minimum, static_cast<int>(std::lround(length / l0)));
+}
+
+// A fixed block on its own lattice: the outermost ring is wall, the next two rings ghosts.
+void add_obstacle(const config::Rectangle& block, double l0, Particles& ps) {
+  const double w = block.upper().x() - block.lower().x(), h = block.upper().y() - block.lower().y();
+  const int nx = count(w, l0, 1), ny = count(h, l0, 1);
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const int layer = std::min({i, j, nx - 1 - i, ny - 1 - j});
+      if (layer >= kBoundaryLayers) continue;
+      ps.add(layer == 0 ? Kind::Wall : Kind::Ghost,
+             {block.lower().x() + (i + 0.5) * w / nx, block.lower().y() + (j + 0.5) * h / ny});
+    }
+}
+
+// Signed distance to a rectangle (negative inside), for carving the water around solids.
+double box_distance(double s, double d, double half_s, double half_d) {
+  const double qs = std::fabs(s) - half_s, qd = std::fabs(d) - half_d;
+  return std::hypot(std::max(qs, 0.0), std::max(qd, 0.0)) + std::min(std::max(qs, qd), 0.0);
+}
+
+// The body's wetted surface as interface particles, and its ghosts.
+struct BodyBuilder {
+  Scene& scene;
+  Particles& ps;
+
+  void wall(const Point& x, const Point& normal, double area) {
+    ps.add(Kind::Wall, x);
+    scene.interface_reference.insert(scene.interface_reference.end(), x.begin(), x.end());
+    scene.interface_normals.insert(scene.interface_normals.end(), normal.begin(), normal.end());
+    scene.interface_areas.push_back(area);
+    ++scene.interface_count;
+  }
+
+  // Rings at (k + 1/2) l0 inside the wetted surface; ghosts follow the nearest wall particle.
+  void circle(const config::Circle& c, double l0) {
+    const double cx = c.center().x(), cy = c.center().y(), radius = c.radius();
+    const std::size_t first = ps.size();
+    std::size_t walls = 0;
+    for (int k = 0; k < kBoundaryLayers; ++k) {
+      const double rk = radius - (k + 0.5) * l0;
+      if (rk <= 0.0) break;
+      const int m = count(2.0 * std::numbers::pi * rk, l0, 3);
+      if (k == 0) walls = m;
+      for (int i = 0; i < m; ++i) {
+        const double phi = 2.0 * std::numbers::pi * (i + 0.5) / m;
+        const Point x = {cx + rk * std::cos(phi), cy + rk * std::sin(phi)};
+        if (k == 0) {
+          wall(x, {std::cos(phi), std::sin(phi)}, 2.0 * std::numbers::pi * radius / m);
+          continue;
+        }
+        const auto nearest = std::lround(phi / (2.0 * std::numbers::pi) * walls - 0.5);
+        ps.add(Kind::Ghost, x, static_cast<std::int32_t>(first + (nearest + walls) % walls));
+      }
+    }
+  }
+
+  // A lattice of n_s x n_t points on the plate's section: the two faces and the free end are
+  // wall (in order: face A root to tip, the free end, face B tip to root), the rest ghosts that
+  // follow the two face particles of their row.
+  void plate(const config::Plate& p, double l0) {
+    const double a = p.angle() * std::numbers::pi / 180.0, L = p.length(), t = p.thickness();
+    const Point e = {std::cos(a), std::sin(a)}, across = {-e[1], e[0]};
+    const int ns = count(L, l0, 1), nt = count(t, l0, 2);
+    const double hs = L / ns, ht = t / nt;
+    auto at = [&](int j, int c) {
+      const double s = (j + 0.5) * hs, d = -0.5 * t + (c + 0.5) * ht;
+      return Point{p.root().x() + s * e[0] + d * across[0],
+                   p.root().y() + s * e[1] + d * across[1]};
+    };
+    std::vector<std::int32_t> index(static_cast<std::size_t>(ns) * nt, -1);
+    auto add_wall = [&](int j, int c) {
+      // Area vector: the face's share, plus the free end's for the row at the tip.
+      Point n{};
+      if (c == 0 || c == nt - 1)
+        for (int d = 0; d < kDim; ++d) n[d] += (c == 0 ? -1.0 : 1.0) * across[d] * hs;
+      if (j == ns - 1)
+        for (int d = 0; d < kDim; ++d) n[d] += e[d] * ht;
+      const double area = std::hypot(n[0], n[1]);
+      index[j * nt + c] = static_cast<std::int32_t>(ps.size());
+      wall(at(j, c), {n[0] / area, n[1] / area}, area);
+    };
+    for (int j = 0; j < ns; ++j) add_wall(j, 0);
+    for (int c = 1; c < nt; ++c) add_wall(ns - 1, c);
+    for (int j = ns - 2; j >= 0; --j) add_wall(j, nt - 1);
+    for (int j = 0; j + 1 < ns; ++j)
+      for (int c = 1; c + 1 < nt; ++c)
+        ps.add(Kind::Ghost, at(j, c), index[j * nt], index[j * nt + nt - 1],
+               static_cast<double>(c) / (nt - 1));
+  }
+};
+
+// Signed distance from x to the body's solid (negative inside).
+double body_distance(const config::Body& b, const Point& x) {
+  if (b.has_circle())
+    return std::hypot(x[0] - b.circle().center().x(), x[1] - b.circle().center().y()) -
+           b.circle().radius();
+  const config::Plate& p = b.plate();
+  const double a = p.angle() * std::numbers::pi / 180.0;
+  const double dx = x[0] - p.root().x(), dy = x[1] - p.root().y();
+  const double s = dx * std::cos(a) + dy * std::sin(a), d = -dx * std::sin(a) + dy * std::cos(a);
+  return box_distance(s - 0.5 * p.length(), d, 0.5 * p.length(), 0.5 * p.thickness());
+}
+
 }  // namespace
 
 Scene build_scene(const config::Case& cfg, const std::string& case_file) {
@@ -35,54 +144,45 @@ Scene build_scene(const config::Case& cfg, const std::string& case_file) {
   Scene scene;
   Particles& ps = scene.particles;
   add_tank(f.tank(), l0, ps);
+  scene.first_closed = ps.size();
+  for (const config::Rectangle& block : f.obstacles()) add_obstacle(block, l0, ps);
   ps.first_body = ps.size();
 
   const bool has_body = cfg.has_body();
-  const double cx = cfg.body().circle().center().x(), cy = cfg.body().circle().center().y();
-  const double radius = cfg.body().circle().radius();
   if (has_body) {
+    BodyBuilder builder{scene, ps};
+    if (cfg.body().has_plate())
+      builder.plate(cfg.body().plate(), l0);
+    else
+      builder.circle(cfg.body().circle(), l0);
     const auto& t = f.tank();
-    if (cx - radius < t.lower().x() || cx + radius > t.upper().x() || cy - radius < t.lower().y())
-      throw UserError(case_file + ": body.circle (centre " + std::to_string(cx) + ", " +
-                      std::to_string(cy) + ", radius " + std::to_string(radius) +
-                      ") leaves fluid.tank");
-    // Rings at (k + 1/2) l0 inside the wetted surface; ghosts follow the nearest wall particle.
-    std::size_t wall_count = 0;
-    for (int k = 0; k < kBoundaryLayers; ++k) {
-      const double rk = radius - (k + 0.5) * l0;
-      if (rk <= 0.0) break;
-      const int m = std::max(3, static_cast<int>(std::lround(2.0 * std::numbers::pi * rk / l0)));
-      if (k == 0) wall_count = m;
-      for (int i = 0; i < m; ++i) {
-        const double phi = 2.0 * std::numbers::pi * (i + 0.5) / m;
-        const int parent =
-            static_cast<int>(std::lround(phi / (2.0 * std::numbers::pi) * wall_count - 0.5));
-        ps.add(
-            k == 0 ? Kind::Wall : Kind::Ghost, {cx + rk * std::cos(phi), cy + rk * std::sin(phi)},
-            k == 0 ? -1
-                   : static_cast<std::int32_t>(ps.first_body + (parent + wall_count) % wall_count));
-        if (k != 0) continue;
-        scene.interface_reference.insert(scene.interface_reference.end(),
-                                         {ps.r[0].back(), ps.r[1].back()});
-        scene.interface_normals.insert(scene.interface_normals.end(),
-                                       {std::cos(phi), std::sin(phi)});
-        scene.interface_areas.push_back(2.0 * std::numbers::pi * radius / m);
-      }
-    }
-    scene.interface_count = wall_count;
+    for (std::size_t i = ps.first_body; i < ps.size(); ++i)
+      if (ps.r[0][i] < t.lower().x() || ps.r[0][i] > t.upper().x() || ps.r[1][i] < t.lower().y())
+        throw UserError(case_file + ": body." + (cfg.body().has_plate() ? "plate" : "circle") +
+                        " leaves fluid.tank (at " + std::to_string(ps.r[0][i]) + ", " +
+                        std::to_string(ps.r[1][i]) + ")");
   }
   ps.first_fluid = ps.size();
 
-  // Water on each block's own lattice, carved around the body so that the first fluid layer
-  // sits l0 from the body's wall layer.
+  // Water on each block's own lattice, carved around solids so that the first fluid layer sits
+  // about l0 from their wall layer.
+  auto in_solid = [&](const Point& x) {
+    if (has_body && body_distance(cfg.body(), x) < 0.5 * l0) return true;
+    for (const config::Rectangle& o : f.obstacles()) {
+      const double hx = 0.5 * (o.upper().x() - o.lower().x()),
+                   hy = 0.5 * (o.upper().y() - o.lower().y());
+      if (box_distance(x[0] - o.lower().x() - hx, x[1] - o.lower().y() - hy, hx, hy) < 0.5 * l0)
+        return true;
+    }
+    return false;
+  };
   for (const config::Rectangle& w : f.water()) {
     const int nx = static_cast<int>(std::lround((w.upper().x() - w.lower().x()) / l0));
     const int ny = static_cast<int>(std::lround((w.upper().y() - w.lower().y()) / l0));
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i) {
-        const double x = w.lower().x() + (i + 0.5) * l0, y = w.lower().y() + (j + 0.5) * l0;
-        if (has_body && std::hypot(x - cx, y - cy) < radius + 0.5 * l0) continue;
-        ps.add(Kind::Fluid, {x, y});
+        const Point x = {w.lower().x() + (i + 0.5) * l0, w.lower().y() + (j + 0.5) * l0};
+        if (!in_solid(x)) ps.add(Kind::Fluid, x);
       }
   }
   if (ps.size() == ps.first_fluid)

@@ -1,6 +1,7 @@
 #pragma once
-// Builds the particle scene of a case: tank walls (one wall layer and two ghost layers), water
-// blocks on an l0 lattice, and the coupled body as rings of wall and ghost particles.
+// Builds the particle scene of a case: tank walls (one wall layer and two ghost layers), fixed
+// obstacles, water blocks on an l0 lattice, and the coupled body (a circle or a plate) as a wall
+// layer on its wetted surface with ghosts inside.
 #include <vector>
 
 #include "case.pb.h"
@@ -11,6 +12,9 @@ namespace mpsfem::mps {
 struct Scene {
   Particles particles;
   std::array<double, kDim> lower{}, upper{};  // extent of every particle, for the cell grid
+  // Particles [first_closed, first_fluid) belong to closed solids (obstacles and the body): a
+  // fluid particle nearer to one of their ghosts than to their wall layer got inside.
+  std::size_t first_closed = 0;
   // The coupling interface: the body's wall particles, indices first_body + k.
   std::size_t interface_count = 0;
   std::vector<double> interface_reference, interface_normals, interface_areas;

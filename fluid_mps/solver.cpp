@@ -83,13 +83,17 @@ double Solver::stable_dt() const {
 
 void Solver::set_body_motion(std::span<const double> displacement,
                              std::span<const double> velocity) {
-  // Wall particles take their own value; ghosts the value of the wall particle they follow.
+  // Wall particles take their own value; ghosts interpolate between the two they follow.
   for (std::size_t i = ps_.first_body; i < ps_.first_fluid; ++i) {
     const std::size_t b = i - ps_.first_body;
-    const std::size_t k = ps_.kind[i] == Kind::Wall ? b : ps_.parent[i] - ps_.first_body;
+    const bool wall = ps_.kind[i] == Kind::Wall;
+    const std::size_t ka = wall ? b : ps_.parent_a[i] - ps_.first_body;
+    const std::size_t kb = wall ? b : ps_.parent_b[i] - ps_.first_body;
+    const double w = wall ? 0.0 : ps_.parent_weight[i];
     for (int d = 0; d < kDim; ++d) {
-      ps_.r[d][i] = body_reference_[b * kDim + d] + displacement[k * kDim + d];
-      ps_.u[d][i] = velocity[k * kDim + d];
+      ps_.r[d][i] = body_reference_[b * kDim + d] + (1.0 - w) * displacement[ka * kDim + d] +
+                    w * displacement[kb * kDim + d];
+      ps_.u[d][i] = (1.0 - w) * velocity[ka * kDim + d] + w * velocity[kb * kDim + d];
     }
   }
 }
@@ -317,47 +321,72 @@ void Solver::reorder_fluid() {
     for (std::size_t k = 0; k < count; ++k) reorder_buffer_[k] = v[order_[k]];
     std::copy(reorder_buffer_.begin(), reorder_buffer_.end(), v.begin() + first);
   });
-  // kind, surface and parent are uniform over the fluid range, or recomputed each step.
+  // kind, surface and parents are uniform over the fluid range, or recomputed each step.
+}
+
+void Solver::fail(const char* who, std::size_t i, const std::string& what) const {
+  std::ostringstream os;
+  os << who << " " << i << " at (" << ps_.r[0][i] << ", " << ps_.r[1][i] << "): " << what
+     << " at step " << steps_ << ", t = " << time_;
+  throw UserError(os.str());
 }
 
 void Solver::check_health() const {
-  const double limit = runaway_speed_;
   const auto& t = cfg_.fluid().tank();
   const double l0 = model_.l0;
   auto outside = [&](double x, double y) {
     return x < t.lower().x() - l0 || x > t.upper().x() + l0 || y < t.lower().y() - l0;
   };
-  auto fail = [&](const std::string& who, std::size_t i, const std::string& what) {
-    std::ostringstream os;
-    os << who << " " << i << " at (" << ps_.r[0][i] << ", " << ps_.r[1][i] << "): " << what
-       << " at step " << steps_ << ", t = " << time_;
-    throw UserError(os.str());
-  };
-  // The body: its wall particles must stay inside the tank; fluid must not get inside it (the
-  // body's centroid and the smallest distance from it to its own wall layer bound its inside).
-  double cx = 0.0, cy = 0.0, inner = std::numeric_limits<double>::infinity();
-  const std::size_t walls = scene_.interface_count;
-  for (std::size_t k = 0; k < walls; ++k) {
+  // The body's wall particles must stay inside the tank.
+  for (std::size_t k = 0; k < scene_.interface_count; ++k) {
     const std::size_t i = ps_.first_body + k;
     if (!std::isfinite(ps_.r[0][i]) || !std::isfinite(ps_.r[1][i]) ||
         outside(ps_.r[0][i], ps_.r[1][i]))
       fail("body particle", i, "the body left the tank");
-    cx += ps_.r[0][i] / walls;
-    cy += ps_.r[1][i] / walls;
   }
-  for (std::size_t k = 0; k < walls; ++k)
-    inner = std::min(
-        inner, std::hypot(ps_.r[0][ps_.first_body + k] - cx, ps_.r[1][ps_.first_body + k] - cy));
-  const double inside = walls > 0 ? inner - l0 : -1.0;
   for (std::size_t i = ps_.first_fluid; i < ps_.size(); ++i) {
     const double x = ps_.r[0][i], y = ps_.r[1][i], speed = std::hypot(ps_.u[0][i], ps_.u[1][i]);
     if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(speed) || !std::isfinite(ps_.p[i]))
       fail("fluid particle", i, "a non-finite value");
     if (outside(x, y)) fail("fluid particle", i, "left the tank");
-    if (inside > 0.0 && std::hypot(x - cx, y - cy) < inside)
-      fail("fluid particle", i, "got inside the body");
   }
-  // Speeds last: a body or tank breach usually flings particles too, and is the better diagnosis.
+  // Inside a closed solid (an obstacle or the body): nearer to one of its ghosts than to any of
+  // its wall particles, which are its outermost layer.
+  const std::size_t closed = scene_.first_closed, solids_end = ps_.first_fluid;
+  if (closed == solids_end) return check_speeds();
+  std::int64_t inside = -1, solid = -1;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = ps_.first_fluid; i < ps_.size(); ++i) {
+    double nearest = std::numeric_limits<double>::infinity();
+    std::int32_t which = -1;
+    for (const std::int32_t* jp = neighbors_.begin(i); jp != neighbors_.end(i); ++jp) {
+      const std::size_t j = *jp;
+      if (j < closed || j >= solids_end) continue;
+      const double dx = ps_.r[0][j] - ps_.r[0][i], dy = ps_.r[1][j] - ps_.r[1][i];
+      const double r2 = dx * dx + dy * dy;
+      if (r2 < nearest) {
+        nearest = r2;
+        which = *jp;
+      }
+    }
+    if (which >= 0 && ps_.kind[which] == Kind::Ghost) {
+#pragma omp critical(inside_solid)
+      if (inside < 0 || static_cast<std::int64_t>(i) < inside) {
+        inside = static_cast<std::int64_t>(i);
+        solid = which;
+      }
+    }
+  }
+  if (inside >= 0)
+    fail("fluid particle", static_cast<std::size_t>(inside),
+         static_cast<std::size_t>(solid) >= ps_.first_body ? "got inside the body"
+                                                           : "got inside an obstacle");
+  check_speeds();
+}
+
+// Speeds last: a body or tank breach usually flings particles too, and is the better diagnosis.
+void Solver::check_speeds() const {
+  const double limit = runaway_speed_;
   for (std::size_t i = ps_.first_fluid; i < ps_.size(); ++i) {
     const double speed = std::hypot(ps_.u[0][i], ps_.u[1][i]);
     if (speed > limit)
@@ -470,6 +499,14 @@ double Solver::front_x() const {
     if (ps_.r[1][i] - t.lower().y() < 2.0 * model_.l0)
       front = std::max(front, ps_.r[0][i] - t.lower().x());
   return front;
+}
+
+double Solver::level(double x) const {
+  const double floor = cfg_.fluid().tank().lower().y();
+  double top = floor;
+  for (std::size_t i = ps_.first_fluid; i < ps_.size(); ++i)
+    if (std::fabs(ps_.r[0][i] - x) < model_.l0) top = std::max(top, ps_.r[1][i]);
+  return top - floor;
 }
 
 }  // namespace mpsfem::mps

@@ -41,7 +41,8 @@ class Solver {
   void interface_pressure(std::span<double> out) const;
   std::array<double, kDim> body_force() const;
   double probe_pressure(double x, double y) const;
-  double front_x() const;  // largest x of fluid within 2 l0 of the floor, from the left wall
+  double front_x() const;        // largest x of fluid within 2 l0 of the floor, from the left wall
+  double level(double x) const;  // highest fluid within l0 of x, above the tank floor
   double max_speed() const;
 
   const Particles& particles() const { return ps_; }
@@ -62,6 +63,8 @@ class Solver {
   void correct(double dt);
   void reorder_fluid();
   void check_health() const;
+  void check_speeds() const;
+  [[noreturn]] void fail(const char* who, std::size_t i, const std::string& what) const;
 
   const config::Case cfg_;  // a copy: the solver may outlive the case it came from
   Scene scene_;

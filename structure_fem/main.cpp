@@ -147,6 +147,13 @@ class MeshSnapshots {
   std::vector<double> field_, first_, second_;
 };
 
+// The interface's characteristic point spacing: its mean wetted length per point.
+double mean_spacing(const fem::Mesh& mesh) {
+  double sum = 0.0;
+  for (double a : mesh.interface_areas) sum += a;
+  return sum / mesh.interface_areas.size();
+}
+
 VectorXd tip_load(const config::Case& cfg, const fem::Model& model) {
   VectorXd f = VectorXd::Zero(model.mesh().dofs());
   const auto& mesh = model.mesh();
@@ -247,18 +254,18 @@ int fem_main(int argc, char** argv) {
     return 0;
   }
 
-  if (mesh.interface.empty())
-    throw UserError(cl.case_file +
-                    ": structure.fem.beam cannot be coupled yet (no wetted surface)");
   const config::Coupling& k = cfg.coupling();
   adapter::Participant participant(
       wire::STRUCTURE, "structure_fem", cl.endpoint.empty() ? k.endpoint() : cl.endpoint,
       {k.heartbeat_interval(), k.participant_timeout(), k.connect_timeout()});
   try {
     std::vector<double> positions;
-    for (int n : mesh.interface) positions.insert(positions.end(), {mesh.x[n], mesh.y[n]});
+    for (std::size_t p = 0; p < mesh.interface.size(); ++p)
+      for (int d = 0; d < 2; ++d)
+        positions.push_back((d == 0 ? mesh.x : mesh.y)[mesh.interface[p]] +
+                            mesh.interface_offsets[2 * p + d]);
     participant.initialize({2, positions, mesh.interface_normals, mesh.interface_areas,
-                            mesh.segments, mesh.interface_areas.front()});
+                            mesh.segments, mean_spacing(mesh)});
     if (!cl.restart_dir.empty()) {
       const CheckpointReader r(checkpoint_path(cl.restart_dir, "structure", cl.restart_step));
       newmark.load(r);
@@ -280,20 +287,15 @@ int fem_main(int argc, char** argv) {
         break;
       }
       const VectorXd& u = newmark.displacement();
-      const VectorXd& v = newmark.velocity();
-      for (std::size_t i = 0; i < m; ++i)
-        for (int c = 0; c < 2; ++c) {
-          displacement[2 * i + c] = u[mesh.interface[i] * dpn + c];
-          velocity[2 * i + c] = v[mesh.interface[i] * dpn + c];
-        }
+      model.interface_motion(u, newmark.velocity(), displacement, velocity);
       participant.write_state(displacement, velocity);
       const wire::InterfaceLoad& l = participant.read_load();
       load = model.gravity_load();
       fluid.setZero();
       if (l.pressure_size() == static_cast<int>(m))
-        model.add_pressure_load(std::span(l.pressure().data(), m), fluid);
+        model.add_pressure_load(std::span(l.pressure().data(), m), u, fluid);
       else
-        model.add_nodal_forces(std::span(l.nodal_force().data(), 2 * m), fluid);
+        model.add_point_forces(std::span(l.nodal_force().data(), 2 * m), u, fluid);
       load += fluid;
       for (unsigned s = 0; s < d.subcycles; ++s) newmark.step(d.dt / d.subcycles, load);
       participant.advance(d.dt);

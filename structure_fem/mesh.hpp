@@ -14,13 +14,15 @@ struct Mesh {
   std::vector<std::array<int, 2>> frames;  // node pairs
   std::vector<std::array<int, 4>> quads;   // counter-clockwise
   std::vector<int> fixed_dofs;
-  // The wetted surface: nodes in order, outward normals, wetted length per node, and segments
-  // (pairs of positions in `interface`) that carry the pressure.
+  double thickness = 0.0;  // of the ring's wall or the beam's section
+  // The wetted surface: points in order along it, each riding on a node at a fixed reference
+  // offset (frames: from the mid-line out to the face, turning with the node; plane elements:
+  // none, the node lies on the face), with outward normals, wetted length per point, and
+  // segments (pairs of point indices) that carry the pressure.
   std::vector<int> interface;
+  std::vector<double> interface_offsets;
   std::vector<double> interface_normals, interface_areas;
   std::vector<unsigned> segments;
-  double wetted_per_length =
-      1.0;  // wetted length per element edge length (frames sit on the mean radius)
   // Nodes through which the ring's diameters are measured (0, 90, 180, 270 degrees), or -1.
   std::array<int, 4> diameter_nodes{-1, -1, -1, -1};
   std::vector<int> tip_nodes;  // free end of a beam

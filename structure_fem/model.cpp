@@ -32,7 +32,7 @@ Model::Model(const config::Case& cfg) : f_(cfg.structure().fem()), mesh_(build_m
   };
   for (const auto& e : mesh_.frames) {
     Matrix6 ke, me;
-    frame_matrices(mesh_.x[e[0]], mesh_.y[e[0]], mesh_.x[e[1]], mesh_.y[e[1]], f_.thickness(),
+    frame_matrices(mesh_.x[e[0]], mesh_.y[e[0]], mesh_.x[e[1]], mesh_.y[e[1]], mesh_.thickness,
                    frame_mat, f_.lumped_mass(), ke, me);
     const int dofs[6] = {3 * e[0], 3 * e[0] + 1, 3 * e[0] + 2,
                          3 * e[1], 3 * e[1] + 1, 3 * e[1] + 2};
@@ -79,30 +79,74 @@ Model::Model(const config::Case& cfg) : f_(cfg.structure().fem()), mesh_(build_m
   gravity_ = m_ * g;
 }
 
-void Model::add_pressure_load(std::span<const double> pressure, Eigen::VectorXd& f) const {
+std::array<double, 2> Model::offset(std::size_t p, const Eigen::VectorXd& y) const {
+  const double ox = mesh_.interface_offsets[2 * p], oy = mesh_.interface_offsets[2 * p + 1];
+  if (mesh_.dofs_per_node != 3) return {ox, oy};
+  const double theta = y[3 * mesh_.interface[p] + 2];
+  if (!corotational()) return {ox - theta * oy, oy + theta * ox};  // small rotation
+  const double c = std::cos(theta), s = std::sin(theta);
+  return {c * ox - s * oy, s * ox + c * oy};
+}
+
+void Model::interface_motion(const Eigen::VectorXd& y, const Eigen::VectorXd& v,
+                             std::span<double> displacement, std::span<double> velocity) const {
   const int dpn = mesh_.dofs_per_node;
-  for (std::size_t s = 0; s + 1 < mesh_.segments.size(); s += 2) {
-    const int ia = mesh_.segments[s], ib = mesh_.segments[s + 1];
-    const int a = mesh_.interface[ia], b = mesh_.interface[ib];
-    const double dx = mesh_.x[b] - mesh_.x[a], dy = mesh_.y[b] - mesh_.y[a];
-    const double len = std::hypot(dx, dy);
-    const double nx = dy / len, ny = -dx / len;  // outward for a counter-clockwise surface
-    const double wetted = len * mesh_.wetted_per_length;
-    // -p n over the segment with p linear between its ends: consistent nodal forces.
-    const double fa = -wetted / 6.0 * (2.0 * pressure[ia] + pressure[ib]);
-    const double fb = -wetted / 6.0 * (pressure[ia] + 2.0 * pressure[ib]);
-    f[a * dpn] += fa * nx;
-    f[a * dpn + 1] += fa * ny;
-    f[b * dpn] += fb * nx;
-    f[b * dpn + 1] += fb * ny;
+  for (std::size_t p = 0; p < mesh_.interface.size(); ++p) {
+    const int n = mesh_.interface[p];
+    const auto e = offset(p, y);
+    // A frame point moves with its node's rotation rate: omega x e (omega about the normal of
+    // the plane); a plane element's point is the node itself.
+    const double omega = dpn == 3 ? v[3 * n + 2] : 0.0;
+    const auto e0 = corotational() ? e
+                                   : std::array{mesh_.interface_offsets[2 * p],
+                                                mesh_.interface_offsets[2 * p + 1]};
+    for (int d = 0; d < 2; ++d)
+      displacement[2 * p + d] = y[n * dpn + d] + e[d] - mesh_.interface_offsets[2 * p + d];
+    velocity[2 * p] = v[n * dpn] - omega * e0[1];
+    velocity[2 * p + 1] = v[n * dpn + 1] + omega * e0[0];
   }
 }
 
-void Model::add_nodal_forces(std::span<const double> forces, Eigen::VectorXd& f) const {
+void Model::add_pressure_load(std::span<const double> pressure, const Eigen::VectorXd& y,
+                              Eigen::VectorXd& f) const {
   const int dpn = mesh_.dofs_per_node;
-  for (std::size_t k = 0; k < mesh_.interface.size(); ++k) {
-    f[mesh_.interface[k] * dpn] += forces[2 * k];
-    f[mesh_.interface[k] * dpn + 1] += forces[2 * k + 1];
+  std::vector<double>& point_force = point_force_;
+  point_force.assign(2 * mesh_.interface.size(), 0.0);
+  // Where the segments are: the reference configuration, or the current one for the
+  // co-rotational model, whose rotations are not small.
+  auto position = [&](std::size_t p, int d) {
+    const int n = mesh_.interface[p];
+    const double x0 = (d == 0 ? mesh_.x : mesh_.y)[n];
+    if (!corotational()) return x0 + mesh_.interface_offsets[2 * p + d];
+    return x0 + y[n * dpn + d] + offset(p, y)[d];
+  };
+  for (std::size_t s = 0; s + 1 < mesh_.segments.size(); s += 2) {
+    const std::size_t a = mesh_.segments[s], b = mesh_.segments[s + 1];
+    const double dx = position(b, 0) - position(a, 0), dy = position(b, 1) - position(a, 1);
+    // -p n over the segment with p linear between its ends: consistent point forces; the
+    // outside is on the segment's right (n = (dy, -dx) / length, the length cancels).
+    const double fa = -(2.0 * pressure[a] + pressure[b]) / 6.0;
+    const double fb = -(pressure[a] + 2.0 * pressure[b]) / 6.0;
+    point_force[2 * a] += fa * dy;
+    point_force[2 * a + 1] -= fa * dx;
+    point_force[2 * b] += fb * dy;
+    point_force[2 * b + 1] -= fb * dx;
+  }
+  add_point_forces(point_force, y, f);
+}
+
+void Model::add_point_forces(std::span<const double> forces, const Eigen::VectorXd& y,
+                             Eigen::VectorXd& f) const {
+  const int dpn = mesh_.dofs_per_node;
+  for (std::size_t p = 0; p < mesh_.interface.size(); ++p) {
+    const int n = mesh_.interface[p];
+    const double fx = forces[2 * p], fy = forces[2 * p + 1];
+    f[n * dpn] += fx;
+    f[n * dpn + 1] += fy;
+    if (dpn == 3) {  // a frame node also takes the moment of the force about it: e x F
+      const auto e = offset(p, y);
+      f[n * dpn + 2] += e[0] * fy - e[1] * fx;
+    }
   }
 }
 
@@ -113,7 +157,7 @@ void Model::internal_force(const Eigen::VectorXd& y, Eigen::VectorXd& force,
     if (tangent) *tangent = k_;
     return;
   }
-  const double t = f_.thickness();
+  const double t = mesh_.thickness;
   corotational_frames(mesh_, {frame_modulus_ * t, frame_modulus_ * t * t * t / 12.0}, y, force,
                       tangent);
 }
@@ -124,7 +168,7 @@ void Model::element_results(const Eigen::VectorXd& y, std::vector<double>& first
   second.clear();
   const Material frame_mat{frame_modulus_, f_.poisson_ratio(), f_.density(), plane_strain_};
   const Material plane_mat{f_.youngs_modulus(), f_.poisson_ratio(), f_.density(), plane_strain_};
-  const double t = f_.thickness();
+  const double t = mesh_.thickness;
   for (const auto& e : mesh_.frames) {
     Eigen::Matrix<double, 6, 1> d;
     for (int k = 0; k < 3; ++k) {

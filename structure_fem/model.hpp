@@ -3,6 +3,7 @@
 // C = b1 M + b2 K (Eq. 13), the loads the coupler's pressures produce, and the stable step of
 // Eqs. 21-22.
 #include <Eigen/SparseCore>
+#include <array>
 #include <span>
 #include <vector>
 
@@ -27,10 +28,17 @@ class Model {
 
   // M g: gravity as consistent nodal forces.
   const Eigen::VectorXd& gravity_load() const { return gravity_; }
-  // Consistent nodal forces of nodal pressures (linear along each wetted segment), added to f.
-  void add_pressure_load(std::span<const double> pressure, Eigen::VectorXd& f) const;
-  // Nodal forces on the interface nodes (conservative transfer), added to f.
-  void add_nodal_forces(std::span<const double> forces, Eigen::VectorXd& f) const;
+  // Displacement and velocity of the interface points at the nodal state (y, v): a frame's
+  // point turns with its node, by the full rotation in the co-rotational model.
+  void interface_motion(const Eigen::VectorXd& y, const Eigen::VectorXd& v,
+                        std::span<double> displacement, std::span<double> velocity) const;
+  // Consistent forces of pressures at the interface points (linear along each wetted segment),
+  // added to f; the co-rotational model takes the segments where y puts them (follower load).
+  void add_pressure_load(std::span<const double> pressure, const Eigen::VectorXd& y,
+                         Eigen::VectorXd& f) const;
+  // Forces on the interface points (conservative transfer), added to f.
+  void add_point_forces(std::span<const double> forces, const Eigen::VectorXd& y,
+                        Eigen::VectorXd& f) const;
   // Eqs. 21-22: L_min / C_s with the dilatational wave speed C_s.
   double stable_dt() const;
 
@@ -48,11 +56,15 @@ class Model {
   int load_steps() const { return f_.load_steps(); }
 
  private:
+  // Offset of interface point p from its node at the state y (turned with a frame node).
+  std::array<double, 2> offset(std::size_t p, const Eigen::VectorXd& y) const;
+
   const config::FemStructure f_;  // a copy: the model may outlive the case it came from
   Mesh mesh_;
   SparseMatrix k_, m_;
   double b1_ = 0.0, b2_ = 0.0;
   std::vector<int> free_;
+  mutable std::vector<double> point_force_;  // workspace of add_pressure_load
   Eigen::VectorXd gravity_;
   double frame_modulus_ = 0.0;  // E, or E / (1 - nu^2) in plane strain
   bool plane_strain_ = true;
