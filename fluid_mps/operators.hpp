@@ -41,14 +41,14 @@ inline double number_density(const Particles& ps, const NeighborList& nl, std::s
   return n;
 }
 
-// Eq. 4: D/n0 sum (f_j + f_i) r_ij / r^2 W. With base_sign = -1 and base = min f of the support
-// it is Koshizuka & Oka's form D/n0 sum (f_j - f_min) r_ij / r^2 W instead.
+// Eq. 4 as D/n0 sum (f_j + base) r_ij / r^2 W: base = f_i is the paper's pair sum; base = -min f
+// of the support is Koshizuka & Oka's form.
 template <class Field>
 inline Vec gradient(const Particles& ps, const NeighborList& nl, std::size_t i, double re,
-                    double n0, Field&& f, double base, double base_sign) {
+                    double n0, Field&& f, double base) {
   Vec g{};
   for_each_within(ps, nl, i, re, [&](std::int32_t j, const Vec& dx, double r, double w) {
-    const double s = (f(j) + base_sign * base) / (r * r) * w;
+    const double s = (f(j) + base) / (r * r) * w;
     for (int d = 0; d < kDim; ++d) g[d] += s * dx[d];
   });
   for (int d = 0; d < kDim; ++d) g[d] *= kDim / n0;

@@ -29,21 +29,30 @@ void add_tank(const config::Rectangle& tank, double l0, Particles& ps) {
     }
 }
 
-// Points per side of a solid: the side's length over l0, rounded, and at least `minimum`.
+// Lattice points across a solid's side: its length over l0, rounded, and at least `minimum`.
+// The points sit l0 apart about the side's centre, so that the fluid meets a wall layer and
+// ghost layers spaced as on the tank's lattice; the solid's particles then span count * l0,
+// the true size to the nearest l0.
 int count(double length, double l0, int minimum) {
   return std::max(minimum, static_cast<int>(std::lround(length / l0)));
 }
+double lattice_offset(int i, int count, double l0) {
+  return (i - 0.5 * (count - 1)) * l0;
+}
 
-// A fixed block on its own lattice: the outermost ring is wall, the next two rings ghosts.
+// A fixed block on an l0 lattice about its centre: the outermost ring is wall, the next two
+// rings ghosts.
 void add_obstacle(const config::Rectangle& block, double l0, Particles& ps) {
-  const double w = block.upper().x() - block.lower().x(), h = block.upper().y() - block.lower().y();
-  const int nx = count(w, l0, 1), ny = count(h, l0, 1);
+  const double cx = 0.5 * (block.lower().x() + block.upper().x());
+  const double cy = 0.5 * (block.lower().y() + block.upper().y());
+  const int nx = count(block.upper().x() - block.lower().x(), l0, 1);
+  const int ny = count(block.upper().y() - block.lower().y(), l0, 1);
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
       const int layer = std::min({i, j, nx - 1 - i, ny - 1 - j});
       if (layer >= kBoundaryLayers) continue;
       ps.add(layer == 0 ? Kind::Wall : Kind::Ghost,
-             {block.lower().x() + (i + 0.5) * w / nx, block.lower().y() + (j + 0.5) * h / ny});
+             {cx + lattice_offset(i, nx, l0), cy + lattice_offset(j, ny, l0)});
     }
 }
 
@@ -75,7 +84,12 @@ struct BodyBuilder {
       const double rk = radius - (k + 0.5) * l0;
       if (rk <= 0.0) break;
       const int m = count(2.0 * std::numbers::pi * rk, l0, 3);
-      if (k == 0) walls = m;
+      if (k == 0) {
+        walls = m;
+        for (int i = 0; i < m; ++i)
+          scene.interface_neighbors.insert(scene.interface_neighbors.end(),
+                                           {(i + m - 1) % m, (i + 1) % m});
+      }
       for (int i = 0; i < m; ++i) {
         const double phi = 2.0 * std::numbers::pi * (i + 0.5) / m;
         const Point x = {cx + rk * std::cos(phi), cy + rk * std::sin(phi)};
@@ -89,16 +103,16 @@ struct BodyBuilder {
     }
   }
 
-  // A lattice of n_s x n_t points on the plate's section: the two faces and the free end are
-  // wall (in order: face A root to tip, the free end, face B tip to root), the rest ghosts that
-  // follow the two face particles of their row.
+  // n_s points along the plate (its length split evenly) by n_t across (l0 apart about the
+  // mid-line): the two faces and the free end are wall (in order: face A root to tip, the free
+  // end, face B tip to root), the rest ghosts that follow the two face particles of their row.
   void plate(const config::Plate& p, double l0) {
-    const double a = p.angle() * std::numbers::pi / 180.0, L = p.length(), t = p.thickness();
+    const double a = p.angle() * std::numbers::pi / 180.0, L = p.length();
     const Point e = {std::cos(a), std::sin(a)}, across = {-e[1], e[0]};
-    const int ns = count(L, l0, 1), nt = count(t, l0, 2);
-    const double hs = L / ns, ht = t / nt;
+    const int ns = count(L, l0, 1), nt = count(p.thickness(), l0, 2);
+    const double hs = L / ns, ht = p.thickness() / nt;  // wetted length per particle
     auto at = [&](int j, int c) {
-      const double s = (j + 0.5) * hs, d = -0.5 * t + (c + 0.5) * ht;
+      const double s = (j + 0.5) * hs, d = lattice_offset(c, nt, l0);
       return Point{p.root().x() + s * e[0] + d * across[0],
                    p.root().y() + s * e[1] + d * across[1]};
     };
@@ -117,6 +131,10 @@ struct BodyBuilder {
     for (int j = 0; j < ns; ++j) add_wall(j, 0);
     for (int c = 1; c < nt; ++c) add_wall(ns - 1, c);
     for (int j = ns - 2; j >= 0; --j) add_wall(j, nt - 1);
+    const auto walls = static_cast<std::int32_t>(scene.interface_count);
+    for (std::int32_t k = 0; k < walls; ++k)
+      scene.interface_neighbors.insert(scene.interface_neighbors.end(),
+                                       {std::max(k - 1, 0), std::min(k + 1, walls - 1)});
     for (int j = 0; j + 1 < ns; ++j)
       for (int c = 1; c + 1 < nt; ++c)
         ps.add(Kind::Ghost, at(j, c), index[j * nt], index[j * nt + nt - 1],
@@ -124,8 +142,8 @@ struct BodyBuilder {
   }
 };
 
-// Signed distance from x to the body's solid (negative inside).
-double body_distance(const config::Body& b, const Point& x) {
+// Signed distance from x to the body's solid as its particles represent it (negative inside).
+double body_distance(const config::Body& b, double l0, const Point& x) {
   if (b.has_circle())
     return std::hypot(x[0] - b.circle().center().x(), x[1] - b.circle().center().y()) -
            b.circle().radius();
@@ -133,7 +151,15 @@ double body_distance(const config::Body& b, const Point& x) {
   const double a = p.angle() * std::numbers::pi / 180.0;
   const double dx = x[0] - p.root().x(), dy = x[1] - p.root().y();
   const double s = dx * std::cos(a) + dy * std::sin(a), d = -dx * std::sin(a) + dy * std::cos(a);
-  return box_distance(s - 0.5 * p.length(), d, 0.5 * p.length(), 0.5 * p.thickness());
+  return box_distance(s - 0.5 * p.length(), d, 0.5 * p.length(),
+                      0.5 * count(p.thickness(), l0, 2) * l0);
+}
+
+double obstacle_distance(const config::Rectangle& o, double l0, const Point& x) {
+  const double cx = 0.5 * (o.lower().x() + o.upper().x()),
+               cy = 0.5 * (o.lower().y() + o.upper().y());
+  return box_distance(x[0] - cx, x[1] - cy, 0.5 * count(o.upper().x() - o.lower().x(), l0, 1) * l0,
+                      0.5 * count(o.upper().y() - o.lower().y(), l0, 1) * l0);
 }
 
 }  // namespace
@@ -165,15 +191,13 @@ Scene build_scene(const config::Case& cfg, const std::string& case_file) {
   ps.first_fluid = ps.size();
 
   // Water on each block's own lattice, carved around solids so that the first fluid layer sits
-  // about l0 from their wall layer.
+  // about l0 from their wall layer; a point half an l0 from a solid's particle boundary is in
+  // place, and the margin keeps round-off from carving it.
+  const double margin = (0.5 - 1e-6) * l0;
   auto in_solid = [&](const Point& x) {
-    if (has_body && body_distance(cfg.body(), x) < 0.5 * l0) return true;
-    for (const config::Rectangle& o : f.obstacles()) {
-      const double hx = 0.5 * (o.upper().x() - o.lower().x()),
-                   hy = 0.5 * (o.upper().y() - o.lower().y());
-      if (box_distance(x[0] - o.lower().x() - hx, x[1] - o.lower().y() - hy, hx, hy) < 0.5 * l0)
-        return true;
-    }
+    if (has_body && body_distance(cfg.body(), l0, x) < margin) return true;
+    for (const config::Rectangle& o : f.obstacles())
+      if (obstacle_distance(o, l0, x) < margin) return true;
     return false;
   };
   for (const config::Rectangle& w : f.water()) {

@@ -18,6 +18,9 @@ struct Scene {
   // The coupling interface: the body's wall particles, indices first_body + k.
   std::size_t interface_count = 0;
   std::vector<double> interface_reference, interface_normals, interface_areas;
+  // Per interface particle, its two neighbours along the surface (itself at an open end): the
+  // chord between them turns with the surface and turns the normal with it.
+  std::vector<std::int32_t> interface_neighbors;
 };
 
 // Throws UserError (naming the case file and field) when the body leaves the tank or the

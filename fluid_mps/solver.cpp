@@ -43,6 +43,7 @@ Solver::Solver(const config::Case& cfg, Scene scene)
   neighbors_.configure(model_.re_lap, scene_.lower, scene_.upper);
   for (auto& s : scratch_) s.resize(ps_.size());
   row_of_.resize(ps_.size());
+  body_normals_ = scene_.interface_normals;
   for (std::size_t i = ps_.first_body; i < ps_.first_fluid; ++i)
     for (int d = 0; d < kDim; ++d) {
       body_reference_.push_back(ps_.r[d][i]);
@@ -95,6 +96,21 @@ void Solver::set_body_motion(std::span<const double> displacement,
                     w * displacement[kb * kDim + d];
       ps_.u[d][i] = (1.0 - w) * velocity[ka * kDim + d] + w * velocity[kb * kDim + d];
     }
+  }
+  // Each normal turns by the angle its surface chord has turned.
+  for (std::size_t k = 0; k < scene_.interface_count; ++k) {
+    const std::size_t a = scene_.interface_neighbors[2 * k];
+    const std::size_t b = scene_.interface_neighbors[2 * k + 1];
+    const double x0 = body_reference_[b * kDim] - body_reference_[a * kDim];
+    const double y0 = body_reference_[b * kDim + 1] - body_reference_[a * kDim + 1];
+    const double x1 = ps_.r[0][ps_.first_body + b] - ps_.r[0][ps_.first_body + a];
+    const double y1 = ps_.r[1][ps_.first_body + b] - ps_.r[1][ps_.first_body + a];
+    const double turn = std::atan2(x0 * y1 - y0 * x1, x0 * x1 + y0 * y1);
+    const double c = std::cos(turn), s = std::sin(turn);
+    const double nx = scene_.interface_normals[k * kDim];
+    const double ny = scene_.interface_normals[k * kDim + 1];
+    body_normals_[k * kDim] = c * nx - s * ny;
+    body_normals_[k * kDim + 1] = s * nx + c * ny;
   }
 }
 
@@ -290,18 +306,21 @@ void Solver::ghost_pressure() {
 void Solver::correct(double dt) {
   const double rho = cfg_.fluid().density();
   const std::size_t n = ps_.size();
-  // Eq. 4 with the pair sum p_i + p_j, or with p_j - min(p) of the support.
-  const bool pair_sum = cfg_.fluid().gradient_form() == config::Fluid::PAIR_SUM;
+  // Eq. 4 with the pair sum p_j + p_i, with p_j - min(p) of the support, or with the pair sum
+  // above that minimum, p_j + p_i - 2 min(p).
+  const auto form = cfg_.fluid().gradient_form();
   auto pressure = [&](std::int32_t j) { return ps_.p[j]; };
 #pragma omp parallel for schedule(static)
   for (std::size_t i = ps_.first_fluid; i < n; ++i) {
-    double base = ps_.p[i];
-    if (!pair_sum)
+    double lowest = ps_.p[i];
+    if (form != config::Fluid::PAIR_SUM)
       for_each_within(
           ps_, neighbors_, i, model_.re_small,
-          [&](std::int32_t j, const Vec&, double, double) { base = std::min(base, ps_.p[j]); });
-    const Vec g = gradient(ps_, neighbors_, i, model_.re_small, model_.n0_small, pressure, base,
-                           pair_sum ? 1.0 : -1.0);
+          [&](std::int32_t j, const Vec&, double, double) { lowest = std::min(lowest, ps_.p[j]); });
+    const double base = form == config::Fluid::PAIR_SUM           ? ps_.p[i]
+                        : form == config::Fluid::MINIMUM_PRESSURE ? -lowest
+                                                                  : ps_.p[i] - 2.0 * lowest;
+    const Vec g = gradient(ps_, neighbors_, i, model_.re_small, model_.n0_small, pressure, base);
     for (int d = 0; d < kDim; ++d) scratch_[d][i] = g[d];
   }
 #pragma omp parallel for schedule(static)
@@ -476,8 +495,7 @@ std::array<double, kDim> Solver::body_force() const {
   std::array<double, kDim> f{};
   for (std::size_t k = 0; k < scene_.interface_count; ++k)
     for (int d = 0; d < kDim; ++d)
-      f[d] -= ps_.p[ps_.first_body + k] * scene_.interface_normals[k * kDim + d] *
-              scene_.interface_areas[k];
+      f[d] -= ps_.p[ps_.first_body + k] * body_normals_[k * kDim + d] * scene_.interface_areas[k];
   return f;
 }
 

@@ -37,7 +37,8 @@ class Solver {
   // Puts back the state at the start of the last step (after a failed one), for the record.
   void restore_last_good();
 
-  // Pressure on the body's interface particles, and the force -sum p n A it exerts.
+  // Pressure on the body's interface particles, and the force -sum p n A it exerts (with the
+  // normals turned as the body has turned).
   void interface_pressure(std::span<double> out) const;
   std::array<double, kDim> body_force() const;
   double probe_pressure(double x, double y) const;
@@ -80,6 +81,7 @@ class Solver {
   std::vector<double> backup_;                     // r, u, p at the start of the step
   double backup_time_ = 0.0;
   std::vector<double> body_reference_;  // positions of the body particles at t = 0
+  std::vector<double> body_normals_;    // current normals of the interface particles
   std::vector<std::int32_t> order_;
   std::vector<double> reorder_buffer_;
   SolveStats stats_;

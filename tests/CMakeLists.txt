@@ -32,3 +32,5 @@ add_test(NAME run_script_stops_cleanly_on_sigterm
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/run_script_interrupt.sh ${CMAKE_BINARY_DIR})
 add_test(NAME restart_reproduces_the_uninterrupted_run
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/restart.sh ${CMAKE_BINARY_DIR})
+mpsfem_test(test_elastic_gate integration/test_elastic_gate.cpp)
+add_dependencies(test_elastic_gate coupler structure_fem fluid_mps)

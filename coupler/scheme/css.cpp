@@ -42,6 +42,26 @@ void pressure_force(const wire::Interface& iface, const double* pressure, int di
       force[d] -= pressure[i] * iface.normals(i * dim + d) * iface.areas(i);
 }
 
+// The same force on a surface given by segments, where the displacement puts them: a segment
+// carries its mean pressure over its length, on the side its end points' reference normals face.
+void segment_force(const wire::Interface& iface, const std::vector<double>& displacement,
+                   const double* pressure, int dim, double* force) {
+  for (int d = 0; d < dim; ++d) force[d] = 0.0;
+  auto at = [&](int p, int d) { return iface.positions(p * dim + d) + displacement[p * dim + d]; };
+  for (int s = 0; s + 1 < iface.connectivity_size(); s += 2) {
+    const int a = static_cast<int>(iface.connectivity(s)),
+              b = static_cast<int>(iface.connectivity(s + 1));
+    const double dx = at(b, 0) - at(a, 0), dy = at(b, 1) - at(a, 1);
+    const double side = (dy * (iface.normals(a * dim) + iface.normals(b * dim)) -
+                         dx * (iface.normals(a * dim + 1) + iface.normals(b * dim + 1))) >= 0.0
+                            ? 1.0
+                            : -1.0;
+    const double mean = 0.5 * (pressure[a] + pressure[b]);
+    force[0] -= mean * side * dy;
+    force[1] += mean * side * dx;
+  }
+}
+
 }  // namespace
 
 Css::Css(const config::Case& cfg, transport::Session& session, const std::string& output_dir)
@@ -75,6 +95,7 @@ void Css::exchange_state() {
   out.set_time(s.time());
   out.mutable_displacement()->Resize(n_particles * dim_, 0.0);
   out.mutable_velocity()->Resize(n_particles * dim_, 0.0);
+  structure_displacement_.assign(s.displacement().begin(), s.displacement().end());
   kfbi_->nodes_to_particles(
       std::span(s.displacement().data(), s.displacement_size()), dim_,
       std::span(out.mutable_displacement()->mutable_data(), n_particles * dim_));
@@ -122,7 +143,10 @@ void Css::exchange_load(double time, double dt, unsigned subcycles, double step_
     out.mutable_pressure()->Resize(n_nodes, 0.0);
     kfbi_->particles_to_nodes(std::span(l.pressure().data(), n_particles), 1,
                               std::span(out.mutable_pressure()->mutable_data(), n_nodes));
-    pressure_force(structure, out.pressure().data(), dim_, f_structure);
+    if (structure.connectivity_size() > 0)
+      segment_force(structure, structure_displacement_, out.pressure().data(), dim_, f_structure);
+    else
+      pressure_force(structure, out.pressure().data(), dim_, f_structure);
   }
   const double map_seconds = wall_seconds() - map_start;
   session_.send(wire::STRUCTURE, to_structure_);

@@ -41,6 +41,7 @@ class Css {
   std::unique_ptr<TimeSeries> series_;
   wire::Envelope to_fluid_, to_structure_, decision_;
   std::vector<double> particle_force_;  // conservative transfer: -p n A per particle
+  std::vector<double> structure_displacement_;  // of the structure's points, last state received
   std::vector<double> row_;
 };
 

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include "common/case_loader.hpp"
@@ -71,6 +72,31 @@ TEST(CaseLoader, WaterOutsideTheTankIsRefused) {
 TEST(CaseLoader, CflOutsideItsRangeIsRefused) {
   const std::string e = error_of(replace(kGood, "l0: 0.01", "l0: 0.01\n  cfl: 1.5"));
   EXPECT_NE(e.find(":7: fluid.cfl = 1.5"), std::string::npos) << e;
+}
+
+std::string gate_case() {
+  std::ifstream in(std::string(MPSFEM_SOURCE_DIR) + "/cases/elastic_gate_coarse.case");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(CaseLoader, PlateGivesTheBeamItsGeometryOnce) {
+  EXPECT_EQ(error_of(gate_case()), "");
+  const std::string twice =
+      replace(gate_case(), "    elements: 50", "    elements: 50\n    thickness: 0.005");
+  const std::string e = error_of(twice);
+  EXPECT_NE(e.find("structure.fem.thickness: is given by body.plate.thickness"), std::string::npos)
+      << e;
+  const std::string rooted = replace(gate_case(), "beam {}", "beam { length: 0.079 }");
+  EXPECT_NE(error_of(rooted).find("structure.fem.beam.length: is given by body.plate.length"),
+            std::string::npos)
+      << error_of(rooted);
+}
+
+TEST(CaseLoader, PlateThinnerThanTheSpacingIsRefused) {
+  const std::string e = error_of(replace(gate_case(), "thickness: 0.005", "thickness: 0.001"));
+  EXPECT_NE(e.find("body.plate.thickness: is smaller than fluid.l0"), std::string::npos) << e;
 }
 
 TEST(CaseLoader, MissingFileIsAClearError) {

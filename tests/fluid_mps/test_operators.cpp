@@ -67,13 +67,14 @@ TEST(Operators, GradientOfALinearFieldIsExactInTheInterior) {
   const Model m = lattice_model(fluid());
   Lattice l = lattice(6, m.re_lap);
   auto f = [&](std::int32_t j) { return 5.0 + 300.0 * l.ps.r[0][j] - 70.0 * l.ps.r[1][j]; };
-  const Vec g = gradient(l.ps, l.nl, l.centre, m.re_small, m.n0_small, f, 0.0, 1.0);  // Eq. 4
-  EXPECT_NEAR(g[0], 300.0, 1e-9);
-  EXPECT_NEAR(g[1], -70.0, 1e-9);
-  // The Koshizuka-Oka form (p_j - p_min) gives the same gradient for a linear field.
-  const Vec g2 = gradient(l.ps, l.nl, l.centre, m.re_small, m.n0_small, f, f(0), -1.0);
-  EXPECT_NEAR(g2[0], 300.0, 1e-9);
-  EXPECT_NEAR(g2[1], -70.0, 1e-9);
+  // The three forms differ by a constant base, which the symmetric support cancels: Eq. 4's pair
+  // sum (base f_i), Koshizuka-Oka's (base -f_min) and the pair sum above the minimum.
+  const double fi = f(static_cast<std::int32_t>(l.centre)), fmin = f(0);
+  for (const double base : {fi, -fmin, fi - 2.0 * fmin}) {
+    const Vec g = gradient(l.ps, l.nl, l.centre, m.re_small, m.n0_small, f, base);
+    EXPECT_NEAR(g[0], 300.0, 1e-9) << "base " << base;
+    EXPECT_NEAR(g[1], -70.0, 1e-9) << "base " << base;
+  }
 }
 
 TEST(Operators, LaplacianOfAQuadraticFieldIsExactInTheInterior) {

@@ -1,0 +1,107 @@
+// The elastic gate dam break (Antoci et al. 2007) through the three processes at the coarse
+// resolution of the test suite (l0 = 1.25 mm, 0.18 s): fluid_mps with a co-rotational
+// structure_fem gate. One run (about two minutes), checked four ways.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "tests/support/coupled_run.hpp"
+#include "tests/support/csv.hpp"
+#include "tests/support/snapshot_reader.hpp"
+
+namespace {
+
+using mpsfem::testing::Columns;
+using mpsfem::testing::read_csv;
+
+const std::string kCases = std::string(MPSFEM_SOURCE_DIR) + "/cases/";
+// The gate: 0.079 m long, 5 mm thick, its free end 2.5 mm above the floor; rubber E = 12 MPa.
+constexpr double kLength = 0.079, kThickness = 0.005, kE = 12e6, kRho = 1000.0, kG = 9.81;
+constexpr double kWater = 0.14, kRoot = 0.0815, kFace = 0.1;
+
+// Tip deflection of the linear cantilever under the initial hydrostatic load, depth (h0 + s)
+// at a distance s below the clamp: w = q s^2 (3L - s) / (6 EI) integrated over the load.
+double static_tip_deflection() {
+  const double ei = kE * kThickness * kThickness * kThickness / 12.0;
+  const double h0 = kWater - kRoot, L = kLength;
+  return kRho * kG / (6.0 * ei) * (h0 * 0.75 * std::pow(L, 4) + 0.55 * std::pow(L, 5));
+}
+
+void expect_opens_near_the_static_deflection_and_recedes(const Columns& s) {
+  const auto& t = s.at("t");
+  const auto& dx = s.at("tip_dx");
+  const auto peak = std::max_element(dx.begin(), dx.end()) - dx.begin();
+  // The gate opens and closes again while the column drains: the peak comes inside 0.25 s and
+  // the end of the run (0.18 s) sees it at least 10% closed again.
+  EXPECT_GT(t[peak], 0.03);
+  EXPECT_LT(t[peak], 0.25);
+  EXPECT_LT(dx.back(), 0.9 * dx[peak]);
+  // Water's added mass makes the opening slow against the gate's own period (about 0.07 s in
+  // air), so the peak stays near the deflection the initial hydrostatic load would give
+  // statically (4.4 cm; the head only falls afterwards): within 35%.
+  EXPECT_NEAR(dx[peak], static_tip_deflection(), 0.35 * static_tip_deflection());
+}
+
+void expect_free_end_rises_as_an_inextensible_beam_bends(const Columns& s) {
+  const auto& dx = s.at("tip_dx");
+  const auto& dy = s.at("tip_dy");
+  const auto peak = std::max_element(dx.begin(), dx.end()) - dx.begin();
+  EXPECT_GT(dy[peak], 0.0);
+  EXPECT_LT(dy[peak], dx[peak]);
+  // A bent inextensible cantilever shortens by about 0.6 dx^2 / L (exact for the cubic shape of
+  // a tip-loaded one): the co-rotational frames keep the gate's length; within 25%.
+  EXPECT_NEAR(dy[peak], 0.6 * dx[peak] * dx[peak] / kLength,
+              0.25 * 0.6 * dx[peak] * dx[peak] / kLength);
+}
+
+void expect_no_water_across_the_gate(const std::vector<mpsfem::testing::Snapshot>& snapshots) {
+  // The fluid solver stops a run in which a fluid particle gets inside the gate (nearer to its
+  // ghosts than to its wall layer, checked every step); the run finished. Across the gate,
+  // water that leaked under it runs along the floor: none stands downstream of the gate above
+  // its mid-height at any snapshot.
+  ASSERT_GT(snapshots.size(), 5u);
+  const double l0 = 0.00125;
+  int checked = 0;
+  for (const auto& snap : snapshots) {
+    // The gate's particles: the solid ones between the floor and the clamp, right of the water.
+    std::vector<std::size_t> gate;
+    for (std::size_t i = 0; i < snap.x.size(); ++i)
+      if (snap.kind[i] != 0 && snap.y[i] > 0.0 && snap.y[i] < kRoot && snap.x[i] > kFace - l0)
+        gate.push_back(i);
+    ASSERT_FALSE(gate.empty());
+    for (std::size_t i = 0; i < snap.x.size(); ++i) {
+      if (snap.kind[i] != 0 || snap.y[i] < 0.5 * kRoot || snap.y[i] > kRoot) continue;
+      double right = -1.0;
+      for (std::size_t b : gate)
+        if (std::fabs(snap.y[b] - snap.y[i]) < l0) right = std::max(right, snap.x[b]);
+      if (right < 0.0) continue;
+      ++checked;
+      EXPECT_LT(snap.x[i], right) << "fluid particle " << i << " at (" << snap.x[i] << ", "
+                                  << snap.y[i] << ") downstream of the gate at t = " << snap.time;
+    }
+  }
+  EXPECT_GT(checked, 1000);
+}
+
+void expect_column_drains(const Columns& f) {
+  const auto& level = f.at("level_left");
+  EXPECT_NEAR(level.front(), kWater, 0.00125);  // the column starts full
+  EXPECT_LT(level.back(), level.front() - 0.01);
+  EXPECT_GT(level.back(), 0.0);
+}
+
+TEST(ElasticGate, OpensAndClosesWithoutLettingWaterThrough) {
+  auto r = mpsfem::testing::launch(kCases + "elastic_gate_coarse.case", "fluid_mps",
+                                   "structure_fem", "elastic_gate");
+  ASSERT_EQ(r.coupler->wait(900), 0) << r.coupler->log();
+  ASSERT_EQ(r.fluid->wait(10), 0) << r.fluid->log();
+  ASSERT_EQ(r.structure->wait(10), 0) << r.structure->log();
+  const Columns structure = read_csv(r.out + "/structure_series.csv");
+  expect_opens_near_the_static_deflection_and_recedes(structure);
+  expect_free_end_rises_as_an_inextensible_beam_bends(structure);
+  expect_no_water_across_the_gate(mpsfem::testing::read_snapshots(r.out + "/fluid.h5"));
+  expect_column_drains(read_csv(r.out + "/fluid_series.csv"));
+}
+
+}  // namespace
