@@ -260,6 +260,8 @@ void check_coupling(const Checker& c, const Section& coupling) {
   c.positive(coupling, "heartbeat_interval");
   c.positive(coupling, "participant_timeout");
   c.positive(coupling, "connect_timeout");
+  c.range(coupling, "load_relaxation", std::numeric_limits<double>::min(), 1.0, true,
+          "must lie in (0, 1]");
   const auto& k = static_cast<const config::Coupling&>(*coupling.msg);
   if (k.participant_timeout() <= 2 * k.heartbeat_interval())
     c.fail(Checker::line_of(

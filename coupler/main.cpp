@@ -43,6 +43,7 @@ int coupler_main(int argc, char** argv) {
       css.run();
     } else {
       const CheckpointReader r(checkpoint_path(cl.restart_dir, "coupler", cl.restart_step));
+      css.restore(r);
       css.run(static_cast<unsigned long>(r.scalar("step")), r.scalar("time"));
     }
     session.close();

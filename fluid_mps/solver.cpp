@@ -66,9 +66,26 @@ double Solver::max_speed() const {
 double Solver::stable_dt() const {
   const double c = cfg_.fluid().cfl(), l0 = model_.l0;
   // Eq. 20, with u_max no lower than the free-fall speed over the water's height: a still scene
-  // (u = 0) must not take steps that the coming motion cannot.
-  const double speed = max_speed();
-  const double dt = c * l0 / std::max(speed, reference_speed_);
+  // (u = 0) must not take steps that the coming motion cannot. A droplet with no particle in
+  // its support (n = 0 at the last step) only has to stay from jumping past the support's edge
+  // in one step: it moves at most l0, not C l0, which keeps one stray droplet from setting the
+  // step of the whole scene.
+  double speed = 0.0, droplet = 0.0;
+  const std::size_t n = ps_.size();
+#pragma omp parallel for reduction(max : speed, droplet) schedule(static)
+  for (std::size_t i = ps_.first_body; i < n; ++i) {
+    double u2 = 0.0;
+    for (int d = 0; d < kDim; ++d) u2 += ps_.u[d][i] * ps_.u[d][i];
+    if (i >= ps_.first_fluid && neighbors_built_ && ps_.n[i] == 0.0)
+      droplet = std::max(droplet, u2);
+    else
+      speed = std::max(speed, u2);
+  }
+  speed = std::sqrt(speed);
+  droplet = std::sqrt(droplet);
+  const double dt =
+      std::min(c * l0 / std::max(speed, reference_speed_),
+               droplet > 0.0 ? l0 / droplet : std::numeric_limits<double>::infinity());
   const double fixed = cfg_.fluid().fixed_dt();
   if (fixed > 0.0) {
     if (fixed > dt) {

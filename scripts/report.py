@@ -10,6 +10,22 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 D = 0.11  # cylinder diameter of the paper's cases
+GATE_TIMES = [0.04, 0.08, 0.12, 0.16, 0.20, 0.24]  # s, the snapshots of the gate's figure
+
+
+def snapshots(path):
+    """(time, {field: array}) of each snapshot in a solver's HDF5 file, in time order."""
+    import h5py
+    out = []
+    with h5py.File(path, "r") as f:
+        for name in sorted(f["snapshots"]):
+            g = f["snapshots"][name]
+            out.append((float(g.attrs["time"]), {k: g[k][:] for k in g}))
+    return out
+
+
+def nearest(snaps, t):
+    return min(snaps, key=lambda s: abs(s[0] - t)) if snaps else None
 
 
 def series(path):
@@ -43,6 +59,55 @@ def finish(fig, ax, path, xlabel, ylabel):
 
 def campbell_weynberg(s_over_d):
     return 5.15 / (1 + 19 * s_over_d) + 0.55 * s_over_d
+
+
+def entry_all(data):
+    return {n: series(os.path.join(r, "structure_series.csv")) for n, r in data.items()
+            if os.path.exists(os.path.join(r, "structure_series.csv"))}
+
+
+def gate_section(data, gates, to):
+    """Elastic gate: tip displacements against time, and gate shapes with the free surface."""
+    lines = []
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for n, s in gates.items():
+        ax.plot(s["t"], s["tip_dx"], label=n + " dx")
+        ax.plot(s["t"], s["tip_dy"], "--", label=n + " dy")
+    finish(fig, ax, os.path.join(to, "gate_tip.png"), "t (s)", "displacement of the free end (m)")
+    lines += ["## Elastic gate: free-end displacement", "", "![gate tip](gate_tip.png)", "",
+              "| run | peak dx (m) | at t (s) | dy there (m) | dx at the end (m) | end time (s) |",
+              "|---|---|---|---|---|---|"]
+    for n, s in gates.items():
+        k = max(range(len(s["tip_dx"])), key=lambda i: s["tip_dx"][i])
+        lines.append(f"| {n} | {s['tip_dx'][k]:.4f} | {s['t'][k]:.3f} | {s['tip_dy'][k]:.4f} | "
+                     f"{s['tip_dx'][-1]:.4f} | {s['t'][-1]:.3f} |")
+    lines.append("")
+    for n in gates:
+        fluid_h5 = os.path.join(data[n], "fluid.h5")
+        structure_h5 = os.path.join(data[n], "structure.h5")
+        if not (os.path.exists(fluid_h5) and os.path.exists(structure_h5)):
+            continue
+        fluid, gate = snapshots(fluid_h5), snapshots(structure_h5)
+        fig, axes = plt.subplots(2, 3, figsize=(9, 5.4), sharex=True, sharey=True)
+        for ax, t in zip(axes.flat, GATE_TIMES):
+            tf, f = nearest(fluid, t)
+            wet = f["kind"] == 0
+            sc = ax.scatter(f["x"][wet], f["y"][wet], c=f["p"][wet], s=0.3, cmap="viridis",
+                            vmin=0, vmax=1500)
+            solid = f["kind"] != 0
+            ax.scatter(f["x"][solid], f["y"][solid], s=0.3, c="0.6")
+            _, g = nearest(gate, t)
+            ax.plot(g["x"], g["y"], "r-", lw=1.2)
+            ax.set_title(f"t = {tf:.3f} s", fontsize=8)
+            ax.set_xlim(0.0, 0.25)
+            ax.set_ylim(-0.005, 0.16)
+            ax.set_aspect("equal")
+        fig.colorbar(sc, ax=axes, shrink=0.6, label="p (Pa)")
+        path = f"gate_{n}.png"
+        fig.savefig(os.path.join(to, path), dpi=90)
+        plt.close(fig)
+        lines += [f"### {n}: gate (red, the frame's mid-line) and water", "", f"![gate]({path})", ""]
+    return lines
 
 
 def main(argv):
@@ -140,6 +205,10 @@ def main(argv):
         ax.set_xlim(0, 3.2)
         finish(fig, ax, os.path.join(to, "surge_front.png"), "T = t sqrt(2 g / L)", "Z = x / L")
         lines += ["## Dam-break surge front", "", "![surge front](surge_front.png)", ""]
+
+    gates = {n: s for n, s in entry_all(data).items() if "tip_dx" in s}
+    if gates:
+        lines += gate_section(data, gates, to)
 
     with open(os.path.join(to, "report.md"), "w") as f:
         f.write("\n".join(lines) + "\n")

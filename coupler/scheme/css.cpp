@@ -122,6 +122,14 @@ void Css::exchange_load(double time, double dt, unsigned subcycles, double step_
   } else {
     pressure_force(fluid, l.pressure().data(), dim_, f_fluid);
   }
+  // The load passed on: the fluid's, under-relaxed in time (pressures and their total alike, so
+  // that the force balance below still measures the mapping alone).
+  const double w = relaxed_.empty() ? 1.0 : cfg_.coupling().load_relaxation();
+  relaxed_.resize(n_particles + dim_, 0.0);
+  for (int j = 0; j < n_particles; ++j) relaxed_[j] = w * l.pressure(j) + (1.0 - w) * relaxed_[j];
+  for (int d = 0; d < dim_; ++d)
+    f_fluid[d] = relaxed_[n_particles + d] = w * f_fluid[d] + (1.0 - w) * relaxed_[n_particles + d];
+  const double* pressure = relaxed_.data();
   wire::InterfaceLoad& out = *to_structure_.mutable_load();
   out.set_step(l.step());
   out.set_time(l.time());
@@ -129,8 +137,7 @@ void Css::exchange_load(double time, double dt, unsigned subcycles, double step_
   if (cfg_.coupling().force_transfer() == config::Coupling::CONSERVATIVE) {
     for (int j = 0; j < n_particles; ++j)
       for (int d = 0; d < dim_; ++d)
-        particle_force_[j * dim_ + d] =
-            -l.pressure(j) * fluid.normals(j * dim_ + d) * fluid.areas(j);
+        particle_force_[j * dim_ + d] = -pressure[j] * fluid.normals(j * dim_ + d) * fluid.areas(j);
     out.clear_pressure();
     out.mutable_nodal_force()->Resize(n_nodes * dim_, 0.0);
     kfbi_->lump_forces_to_nodes(
@@ -141,7 +148,7 @@ void Css::exchange_load(double time, double dt, unsigned subcycles, double step_
   } else {
     out.clear_nodal_force();
     out.mutable_pressure()->Resize(n_nodes, 0.0);
-    kfbi_->particles_to_nodes(std::span(l.pressure().data(), n_particles), 1,
+    kfbi_->particles_to_nodes(std::span(pressure, n_particles), 1,
                               std::span(out.mutable_pressure()->mutable_data(), n_nodes));
     if (structure.connectivity_size() > 0)
       segment_force(structure, structure_displacement_, out.pressure().data(), dim_, f_structure);
@@ -170,7 +177,12 @@ void Css::write_checkpoint() const {
   CheckpointWriter w(checkpoint_path(output_dir_, "coupler", completed_));
   w.put("step", static_cast<double>(completed_));
   w.put("time", time_);
+  w.put("relaxed_load", relaxed_);
   w.commit();
+}
+
+void Css::restore(const CheckpointReader& r) {
+  relaxed_ = r.get("relaxed_load");
 }
 
 void Css::run(unsigned long first_step, double time) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "case.pb.h"
+#include "common/checkpoint.hpp"
 #include "common/time_series.hpp"
 #include "coupler/mapping/kfbi.hpp"
 #include "coupler/transport/session.hpp"
@@ -24,8 +25,10 @@ class Css {
   // Runs to end_time from `step` at `time` (0, 0 unless restarted); writes its own restart file
   // into `checkpoint_dir` at every step the decision flags. Throws PeerFailure (or UserError).
   void run(unsigned long step = 0, double time = 0.0);
-  // Writes the coupler's restart file for the steps completed so far.
+  // Writes the coupler's restart file for the steps completed so far; restore() takes back
+  // the state it carries beyond step and time (the relaxed load).
   void write_checkpoint() const;
+  void restore(const CheckpointReader& r);
 
  private:
   void exchange_state();
@@ -40,8 +43,9 @@ class Css {
   std::unique_ptr<mapping::Kfbi> kfbi_;
   std::unique_ptr<TimeSeries> series_;
   wire::Envelope to_fluid_, to_structure_, decision_;
-  std::vector<double> particle_force_;  // conservative transfer: -p n A per particle
+  std::vector<double> particle_force_;          // conservative transfer: -p n A per particle
   std::vector<double> structure_displacement_;  // of the structure's points, last state received
+  std::vector<double> relaxed_;  // load passed on last: particle pressures, then the total force
   std::vector<double> row_;
 };
 
