@@ -171,6 +171,10 @@ void check_fluid(const Checker& c, const Section& fluid, bool coupled) {
   }
   const auto& f = static_cast<const config::Fluid&>(*fluid.msg);
   if (!coupled || f.has_tank()) check_rectangle(c, c.child(fluid, "tank", true));
+  if (f.outflow_x() != 0.0 && f.has_tank() &&
+      !(f.outflow_x() > f.tank().lower().x() && f.outflow_x() < f.tank().upper().x()))
+    c.range(fluid, "outflow_x", f.tank().lower().x(), f.tank().upper().x(), false,
+            "must lie inside fluid.tank");
   for (int i = 0; i < c.count(fluid, "obstacles"); ++i) {
     const Section block = c.element(fluid, "obstacles", i);
     check_rectangle(c, block);

@@ -78,6 +78,7 @@ int fluid_main(int argc, char** argv) {
                                scene.interface_areas,
                                {},
                                cfg.fluid().l0()});
+      solver.set_turning_normals(participant->welcome().follows_deformation());
       if (!cl.restart_dir.empty()) participant->resume(solver.steps(), solver.time());
     }
     output.snapshot(solver);

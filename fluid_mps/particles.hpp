@@ -29,6 +29,13 @@ struct Particles {
   std::size_t first_body = 0, first_fluid = 0;
 
   std::size_t size() const { return p.size(); }
+  // Drops the particles from index `count` on (fluid, in the last range).
+  void truncate(std::size_t count) {
+    for (auto* v : {&r[0], &r[1], &u[0], &u[1], &p, &n, &parent_weight}) v->resize(count);
+    for (auto* v : {&parent_a, &parent_b}) v->resize(count);
+    kind.resize(count);
+    surface.resize(count);
+  }
   std::size_t body_count() const { return first_fluid - first_body; }
 
   void add(Kind k, const std::array<double, kDim>& position, std::int32_t a = -1,

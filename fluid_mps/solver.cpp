@@ -115,7 +115,7 @@ void Solver::set_body_motion(std::span<const double> displacement,
     }
   }
   // Each normal turns by the angle its surface chord has turned.
-  for (std::size_t k = 0; k < scene_.interface_count; ++k) {
+  for (std::size_t k = 0; turning_normals_ && k < scene_.interface_count; ++k) {
     const std::size_t a = scene_.interface_neighbors[2 * k];
     const std::size_t b = scene_.interface_neighbors[2 * k + 1];
     const double x0 = body_reference_[b * kDim] - body_reference_[a * kDim];
@@ -447,12 +447,18 @@ void Solver::save(CheckpointWriter& w) const {
 }
 
 void Solver::load(const CheckpointReader& r) {
-  const std::size_t n = ps_.size();
+  // The run may have lost fluid through an outflow since the scene was built.
+  const std::size_t n = r.get("x").size();
+  if (n > ps_.size() || n <= ps_.first_fluid)
+    throw UserError("checkpoint holds " + std::to_string(n) + " particles, the case builds " +
+                    std::to_string(ps_.size()) + " (" + std::to_string(ps_.first_fluid) +
+                    " of them solid)");
+  ps_.truncate(n);
   for_each_state_field(ps_, [&](const char* name, std::vector<double>& v) {
     v = r.get(name);
     if (v.size() != n)
       throw UserError("checkpoint holds " + std::to_string(v.size()) + " values of " + name +
-                      ", the case builds " + std::to_string(n) + " particles");
+                      " for " + std::to_string(n) + " particles");
   });
   time_ = r.scalar("time");
   steps_ = static_cast<unsigned long>(r.scalar("steps"));
@@ -472,8 +478,24 @@ void Solver::restore_last_good() {
   time_ = backup_time_;
 }
 
+void Solver::drain_outflow() {
+  const double x_out = cfg_.fluid().outflow_x();
+  std::size_t kept = ps_.first_fluid;
+  for (std::size_t i = ps_.first_fluid; i < ps_.size(); ++i) {
+    if (ps_.r[0][i] > x_out) continue;
+    if (kept != i)
+      for_each_state_field(ps_, [&](const char*, std::vector<double>& v) { v[kept] = v[i]; });
+    ++kept;
+  }
+  if (kept == ps_.size()) return;
+  ps_.truncate(kept);
+  neighbors_built_ = false;  // the last lists name particles that are gone: no viscosity now
+}
+
 void Solver::step(double dt) {
   double t0 = now();
+  if (cfg_.fluid().outflow_x() != 0.0 && steps_ % cfg_.fluid().reorder_every() == 0)
+    drain_outflow();
   const std::size_t n = ps_.size();
   backup_.resize((2 * kDim + 1) * n);
   for (int d = 0; d < kDim; ++d) {

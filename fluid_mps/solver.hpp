@@ -27,6 +27,9 @@ class Solver {
   // Prescribed motion of the body for the coming step, per interface particle (reference
   // displacement and velocity); ghosts follow their wall particle.
   void set_body_motion(std::span<const double> displacement, std::span<const double> velocity);
+  // Whether the body's force takes the normals turned with the body (a structure that takes its
+  // loads on its current surface) or the reference ones (a linear structure model).
+  void set_turning_normals(bool turn) { turning_normals_ = turn; }
   // Advances by dt; throws UserError on a failed PPE, a NaN or a runaway particle.
   void step(double dt);
 
@@ -63,6 +66,7 @@ class Solver {
   void ghost_pressure();
   void correct(double dt);
   void reorder_fluid();
+  void drain_outflow();  // removes the fluid beyond fluid.outflow_x
   void check_health() const;
   void check_speeds() const;
   [[noreturn]] void fail(const char* who, std::size_t i, const std::string& what) const;
@@ -92,6 +96,7 @@ class Solver {
   double time_ = 0.0;
   unsigned long steps_ = 0;
   bool neighbors_built_ = false;
+  bool turning_normals_ = false;
 };
 
 }  // namespace mpsfem::mps

@@ -265,7 +265,7 @@ int fem_main(int argc, char** argv) {
         positions.push_back((d == 0 ? mesh.x : mesh.y)[mesh.interface[p]] +
                             mesh.interface_offsets[2 * p + d]);
     participant.initialize({2, positions, mesh.interface_normals, mesh.interface_areas,
-                            mesh.segments, mean_spacing(mesh)});
+                            mesh.segments, mean_spacing(mesh), model.corotational()});
     if (!cl.restart_dir.empty()) {
       const CheckpointReader r(checkpoint_path(cl.restart_dir, "structure", cl.restart_step));
       newmark.load(r);

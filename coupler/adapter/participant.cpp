@@ -86,13 +86,14 @@ void Participant::initialize(const InterfaceMesh& mesh) {
   wire::Interface& iface = *hello.mutable_interface();
   iface.set_dimension(mesh.dimension);
   iface.set_spacing(mesh.spacing);
+  iface.set_follows_deformation(mesh.follows_deformation);
   iface.mutable_positions()->Add(mesh.positions.begin(), mesh.positions.end());
   iface.mutable_normals()->Add(mesh.normals.begin(), mesh.normals.end());
   iface.mutable_areas()->Add(mesh.areas.begin(), mesh.areas.end());
   iface.mutable_connectivity()->Add(mesh.connectivity.begin(), mesh.connectivity.end());
   send(out_);
   heartbeat_ = std::thread(&Participant::heartbeat_loop, this);
-  receive(wire::Envelope::kWelcome, timing_.connect_timeout);
+  welcome_ = receive(wire::Envelope::kWelcome, timing_.connect_timeout).welcome();
 }
 
 Decision Participant::negotiate(double dt_max) {

@@ -33,6 +33,7 @@ struct InterfaceMesh {
   std::span<const double> areas;           // surface measure per point
   std::span<const unsigned> connectivity;  // optional surface segments
   double spacing = 0.0;                    // l0 for the fluid, node spacing for the structure
+  bool follows_deformation = false;        // loads taken on the current surface (large rotations)
 };
 
 struct Decision {
@@ -51,6 +52,7 @@ class Participant {
   Participant& operator=(const Participant&) = delete;
 
   void initialize(const InterfaceMesh& mesh);
+  const wire::Welcome& welcome() const { return welcome_; }  // the coupler's answer to the hello
   Decision negotiate(double dt_max);
   // Fluid: displacement and velocity of every interface particle for the coming step.
   const wire::InterfaceState& read_state();
@@ -86,6 +88,7 @@ class Participant {
   std::atomic<bool> running_{true};
   std::thread heartbeat_;
   wire::Envelope in_, out_;
+  wire::Welcome welcome_;
   std::size_t points_ = 0;  // interface size, for length checks
   int dimension_ = 2;
   double time_ = 0.0;

@@ -150,7 +150,7 @@ void Css::exchange_load(double time, double dt, unsigned subcycles, double step_
     out.mutable_pressure()->Resize(n_nodes, 0.0);
     kfbi_->particles_to_nodes(std::span(pressure, n_particles), 1,
                               std::span(out.mutable_pressure()->mutable_data(), n_nodes));
-    if (structure.connectivity_size() > 0)
+    if (structure.follows_deformation() && structure.connectivity_size() > 0)
       segment_force(structure, structure_displacement_, out.pressure().data(), dim_, f_structure);
     else
       pressure_force(structure, out.pressure().data(), dim_, f_structure);
@@ -194,6 +194,8 @@ void Css::run(unsigned long first_step, double time) {
     welcome.mutable_welcome()->set_end_time(end_time);
     const wire::Role other = role == wire::FLUID ? wire::STRUCTURE : wire::FLUID;
     welcome.mutable_welcome()->set_interface_points(session_.hello(other).interface().areas_size());
+    welcome.mutable_welcome()->set_follows_deformation(
+        session_.hello(wire::STRUCTURE).interface().follows_deformation());
     session_.send(role, welcome);
   }
   const int every = cfg_.coupling().checkpoint_every();

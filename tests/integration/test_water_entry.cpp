@@ -54,8 +54,7 @@ void expect_forces_balance(const Columns& c) {
   double worst = 0.0;
   for (std::size_t i = 0; i < c.at("mismatch").size(); ++i)
     if (std::fabs(c.at("fy_fluid")[i]) > 10.0) worst = std::max(worst, c.at("mismatch")[i]);
-  // KFBI (Eq. 26) averages a noisy pressure onto the nodes: under 2% of the fluid's force is lost.
-  EXPECT_LT(worst, 0.02);
+  EXPECT_LT(worst, 0.01);  // KFBI (Eq. 26) loses under 1% of the fluid's force
 }
 
 TEST(WaterEntryRigid, HalfBuoyantCylinderSlowsAsMomentumTheoryBrackets) {
