@@ -105,3 +105,31 @@ TEST(DamBreak, RunawayParticleStopsTheRunNamingIt) {
 }
 
 }  // namespace
+
+namespace {
+
+// An outflow takes out the water that passes it and nothing else: each particle is either still
+// in the scene (and at most reorder_every steps of travel, one l0 each at most, past the
+// outflow) or gone, and none comes back.
+TEST(DamBreak, OutflowRemovesOnlyWaterPastIt) {
+  const std::string file = mpsfem::testing::case_path("dam_break_coarse");
+  config::Case cfg = load_case(file);
+  const double x_out = 0.4;  // 2.7 L from the left wall: the front passes it at T = 2.3
+  cfg.mutable_fluid()->set_outflow_x(x_out);
+  cfg.set_end_time(3.0 / std::sqrt(2.0 * 9.81 / cfg.fluid().water(0).upper().x()));  // T = 3
+  mps::Solver s(cfg, mps::build_scene(cfg, file));
+  const std::size_t initial = s.particles().size();
+  std::size_t last = initial;
+  double beyond = 0.0;
+  mpsfem::testing::run_fluid(cfg, s, [&](const mps::Solver& solver) {
+    const auto& ps = solver.particles();
+    EXPECT_LE(ps.size(), last);
+    last = ps.size();
+    for (std::size_t i = ps.first_fluid; i < ps.size(); ++i)
+      beyond = std::max(beyond, ps.r[0][i] - x_out);
+  });
+  EXPECT_LT(last, initial);  // the surge reached the outflow
+  EXPECT_LE(beyond, cfg.fluid().reorder_every() * cfg.fluid().l0());
+}
+
+}  // namespace
