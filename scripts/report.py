@@ -11,6 +11,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 D = 0.11  # cylinder diameter of the paper's cases
 GATE_TIMES = [0.04, 0.08, 0.12, 0.16, 0.20, 0.24]  # s, the snapshots of the gate's figure
+# The paper's snapshot times (Figs. 8, 10, 12), counted from the release 0.5 m above the water.
+PAPER_TIMES = {"half": [0.305, 0.320, 0.330, 0.385], "neutral": [0.315, 0.390, 0.410, 0.500]}
+G = 9.81
 
 
 def snapshots(path):
@@ -18,7 +21,7 @@ def snapshots(path):
     import h5py
     out = []
     with h5py.File(path, "r") as f:
-        for name in sorted(f["snapshots"]):
+        for name in sorted(f["snapshots"]) if "snapshots" in f else []:
             g = f["snapshots"][name]
             out.append((float(g.attrs["time"]), {k: g[k][:] for k in g}))
     return out
@@ -59,6 +62,73 @@ def finish(fig, ax, path, xlabel, ylabel):
 
 def campbell_weynberg(s_over_d):
     return 5.15 / (1 + 19 * s_over_d) + 0.55 * s_over_d
+
+
+def run_time(paper_t, v0, l0):
+    """The paper's time after release as a time of our runs, which start at impact less the one
+    l0 of air between body and water: the fall takes V0 / g."""
+    return paper_t - v0 / G + l0 / v0
+
+
+def water_entry_section(data, entry, to):
+    """Free surface and pressure at the paper's times (Figs. 8, 10) and, for shells, the
+    deformed shape (Fig. 12), scaled so that it can be seen."""
+    lines = []
+    for n, s in entry.items():
+        fluid_h5 = os.path.join(data[n], "fluid.h5")
+        l0 = case_value(data[n], "l0")
+        if not os.path.exists(fluid_h5) or l0 is None:
+            continue
+        v0 = abs(s["vy"][0])
+        times = PAPER_TIMES["neutral" if "neutral" in n else "half"]
+        times = [t for t in times if 0 <= run_time(t, v0, l0) <= s["t"][-1] + 1e-9]
+        if not times:
+            continue
+        fluid = snapshots(fluid_h5)
+        structure_h5 = os.path.join(data[n], "structure.h5")
+        ring = snapshots(structure_h5) if os.path.exists(structure_h5) else []
+        fig, axes = plt.subplots(1, len(times), figsize=(3 * len(times), 2.8), squeeze=False)
+        for ax, t in zip(axes[0], times):
+            tf, f = nearest(fluid, run_time(t, v0, l0))
+            wet = f["kind"] == 0
+            sc = ax.scatter(f["x"][wet], f["y"][wet], c=f["p"][wet], s=0.5, cmap="viridis", vmin=0,
+                            vmax=0.5 * 1000 * v0 * v0)
+            solid = f["kind"] != 0
+            ax.scatter(f["x"][solid], f["y"][solid], s=0.5, c="0.6")
+            ax.set_xlim(-0.2, 0.2)
+            ax.set_ylim(0.15, 0.45)
+            ax.set_aspect("equal")
+            ax.set_title(f"paper t = {t:.3f} s (run {tf:.3f} s)", fontsize=7)
+        fig.colorbar(sc, ax=axes, shrink=0.7, label="p (Pa), scale 0.5 rho V0^2")
+        path = f"entry_{n}.png"
+        fig.savefig(os.path.join(to, path), dpi=90)
+        plt.close(fig)
+        lines += [f"### {n}: free surface and pressure (Figs. 8, 10)", "", f"![entry]({path})", ""]
+        if not ring:
+            continue
+        fig, ax = plt.subplots(figsize=(4, 4))
+        shapes = []
+        for t in times:
+            _, g = nearest(ring, run_time(t, v0, l0))
+            cx, cy = g["x"].mean(), g["y"].mean()
+            shapes.append((t, g["x"] - cx, g["y"] - cy))
+        _, g0 = ring[0]
+        x0, y0 = g0["x"] - g0["x"].mean(), g0["y"] - g0["y"].mean()
+        r0 = math.hypot(x0[0], y0[0])
+        dev = max(max(abs(math.hypot(a, b) - r0) for a, b in zip(x, y)) for _, x, y in shapes)
+        scale = max(1.0, 0.2 * r0 / dev) if dev > 0 else 1.0
+        ax.plot(list(x0) + [x0[0]], list(y0) + [y0[0]], "k:", lw=0.8, label="undeformed")
+        for t, x, y in shapes:
+            # Radial deviation from the undeformed radius, magnified by `scale`.
+            xs = [a0 + scale * (a - a0) for a, a0 in zip(x, x0)]
+            ys = [b0 + scale * (b - b0) for b, b0 in zip(y, y0)]
+            ax.plot(xs + [xs[0]], ys + [ys[0]], lw=1, label=f"paper t = {t:.3f} s")
+        ax.set_aspect("equal")
+        ax.set_title(f"{n}: displacement x {scale:.1f}", fontsize=8)
+        path = f"shell_{n}.png"
+        finish(fig, ax, os.path.join(to, path), "x - centroid (m)", "y - centroid (m)")
+        lines += [f"### {n}: shell shape (Fig. 12)", "", f"![shell]({path})", ""]
+    return lines
 
 
 def entry_all(data):
@@ -154,6 +224,8 @@ def main(argv):
             k = max(range(len(s["cd"])), key=lambda i: s["cd"][i])
             lines.append(f"| {n} | {s['cd'][k]:.2f} | {s['penetration'][k] / D:.3f} | {s['penetration'][-1]:.4f} |")
         lines.append("")
+
+    lines += water_entry_section(data, entry, to)
 
     rings = {n: s for n, s in entry.items() if "d_vertical" in s}
     if rings:
