@@ -41,3 +41,37 @@ TEST(BodyGuards, BodyAtItsStartPositionIsFine) {
 }
 
 }  // namespace
+
+namespace {
+
+// The gate as the fluid builds it: its ghosts follow the two face particles of their row, which
+// is exact for a rigid turn of the plate.
+TEST(PlateBody, GhostsFollowARigidTurnExactly) {
+  const std::string file = mpsfem::testing::case_path("elastic_gate_coarse");
+  const config::Case cfg = load_case(file);
+  mps::Solver s(cfg, mps::build_scene(cfg, file));
+  const auto& ps = s.particles();
+  const std::size_t walls = s.scene().interface_count;
+  ASSERT_GT(ps.body_count(), walls);  // ghosts inside the plate
+  const double a = 0.6, c = std::cos(a), sn = std::sin(a);
+  const double rx = cfg.body().plate().root().x(), ry = cfg.body().plate().root().y();
+  std::vector<double> x0(ps.r[0].begin(), ps.r[0].end()), y0(ps.r[1].begin(), ps.r[1].end());
+  auto turned = [&](std::size_t i) {
+    const double dx = x0[i] - rx, dy = y0[i] - ry;
+    return std::array<double, 2>{rx + c * dx - sn * dy, ry + sn * dx + c * dy};
+  };
+  std::vector<double> displacement(2 * walls), velocity(2 * walls, 0.0);
+  for (std::size_t k = 0; k < walls; ++k) {
+    const auto p = turned(ps.first_body + k);
+    displacement[2 * k] = p[0] - x0[ps.first_body + k];
+    displacement[2 * k + 1] = p[1] - y0[ps.first_body + k];
+  }
+  s.set_body_motion(displacement, velocity);
+  for (std::size_t i = ps.first_body; i < ps.first_fluid; ++i) {
+    const auto p = turned(i);
+    EXPECT_NEAR(ps.r[0][i], p[0], 1e-12) << "body particle " << i;
+    EXPECT_NEAR(ps.r[1][i], p[1], 1e-12) << "body particle " << i;
+  }
+}
+
+}  // namespace

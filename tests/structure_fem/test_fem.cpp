@@ -305,3 +305,58 @@ TEST(ElementResults, PlaneElementStressFollowsBeamTheory) {
 }
 
 }  // namespace
+
+namespace {
+
+// The wetted surface of a co-rotational beam: its points ride on the nodes at the face offset,
+// so a rigid turn of the whole beam moves every point as the rigid turn of its position.
+TEST(BeamSurface, RigidTurnMovesEveryPointRigidly) {
+  const fem::Model model(corotational_cantilever());
+  const auto& m = model.mesh();
+  const double a = 1.0;  // rad, about the root at the origin
+  const double c = std::cos(a), s = std::sin(a);
+  Eigen::VectorXd y(m.dofs()), v = Eigen::VectorXd::Zero(m.dofs());
+  for (int n = 0; n < m.nodes(); ++n) {
+    y[3 * n] = c * m.x[n] - s * m.y[n] - m.x[n];
+    y[3 * n + 1] = s * m.x[n] + c * m.y[n] - m.y[n];
+    y[3 * n + 2] = a;
+  }
+  const std::size_t points = m.interface.size();
+  std::vector<double> d(2 * points), u(2 * points);
+  model.interface_motion(y, v, d, u);
+  for (std::size_t p = 0; p < points; ++p) {
+    const double x0 = m.x[m.interface[p]] + m.interface_offsets[2 * p];
+    const double y0 = m.y[m.interface[p]] + m.interface_offsets[2 * p + 1];
+    EXPECT_NEAR(d[2 * p], c * x0 - s * y0 - x0, 1e-12) << "point " << p;
+    EXPECT_NEAR(d[2 * p + 1], s * x0 + c * y0 - y0, 1e-12) << "point " << p;
+  }
+}
+
+// A uniform pressure on the wetted chain (both faces and the free end, the clamped end left
+// out) pushes the beam toward its root with p t: the closed contour's integral of n is zero, and
+// the clamped end is what is missing. It turns with the beam in the co-rotational model.
+TEST(BeamSurface, UniformPressurePushesTowardTheRootAndTurnsWithTheBeam) {
+  const fem::Model model(corotational_cantilever());
+  const auto& m = model.mesh();
+  const double p = 1000.0, t = m.thickness;
+  const std::vector<double> pressure(m.interface.size(), p);
+  for (const double a : {0.0, 0.7}) {
+    Eigen::VectorXd y(m.dofs());
+    for (int n = 0; n < m.nodes(); ++n) {
+      y[3 * n] = std::cos(a) * m.x[n] - std::sin(a) * m.y[n] - m.x[n];
+      y[3 * n + 1] = std::sin(a) * m.x[n] + std::cos(a) * m.y[n] - m.y[n];
+      y[3 * n + 2] = a;
+    }
+    Eigen::VectorXd f = Eigen::VectorXd::Zero(m.dofs());
+    model.add_pressure_load(pressure, y, f);
+    double fx = 0.0, fy = 0.0;
+    for (int n = 0; n < m.nodes(); ++n) {
+      fx += f[3 * n];
+      fy += f[3 * n + 1];
+    }
+    EXPECT_NEAR(fx, -p * t * std::cos(a), 1e-9) << "turned by " << a;
+    EXPECT_NEAR(fy, -p * t * std::sin(a), 1e-9) << "turned by " << a;
+  }
+}
+
+}  // namespace
