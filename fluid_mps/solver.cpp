@@ -370,8 +370,10 @@ void Solver::fail(const char* who, std::size_t i, const std::string& what) const
 void Solver::check_health() const {
   const auto& t = cfg_.fluid().tank();
   const double l0 = model_.l0;
+  // Through a wall or the floor; spray that flies out over the top of a wall is drained.
   auto outside = [&](double x, double y) {
-    return x < t.lower().x() - l0 || x > t.upper().x() + l0 || y < t.lower().y() - l0;
+    return ((x < t.lower().x() - l0 || x > t.upper().x() + l0) && y < t.upper().y()) ||
+           y < t.lower().y() - l0;
   };
   // The body's wall particles must stay inside the tank.
   for (std::size_t k = 0; k < scene_.interface_count; ++k) {
@@ -478,11 +480,14 @@ void Solver::restore_last_good() {
   time_ = backup_time_;
 }
 
-void Solver::drain_outflow() {
+void Solver::drain() {
+  const auto& t = cfg_.fluid().tank();
   const double x_out = cfg_.fluid().outflow_x();
   std::size_t kept = ps_.first_fluid;
   for (std::size_t i = ps_.first_fluid; i < ps_.size(); ++i) {
-    if (ps_.r[0][i] > x_out) continue;
+    const double x = ps_.r[0][i], y = ps_.r[1][i];
+    const bool over_a_wall = y > t.upper().y() && (x < t.lower().x() || x > t.upper().x());
+    if ((x_out != 0.0 && x > x_out) || over_a_wall) continue;
     if (kept != i)
       for_each_state_field(ps_, [&](const char*, std::vector<double>& v) { v[kept] = v[i]; });
     ++kept;
@@ -494,8 +499,7 @@ void Solver::drain_outflow() {
 
 void Solver::step(double dt) {
   double t0 = now();
-  if (cfg_.fluid().outflow_x() != 0.0 && steps_ % cfg_.fluid().reorder_every() == 0)
-    drain_outflow();
+  if (steps_ % cfg_.fluid().reorder_every() == 0) drain();
   const std::size_t n = ps_.size();
   backup_.resize((2 * kDim + 1) * n);
   for (int d = 0; d < kDim; ++d) {

@@ -66,7 +66,8 @@ class Solver {
   void ghost_pressure();
   void correct(double dt);
   void reorder_fluid();
-  void drain_outflow();  // removes the fluid beyond fluid.outflow_x
+  // Removes the fluid beyond fluid.outflow_x and the spray that flew out over a wall.
+  void drain();
   void check_health() const;
   void check_speeds() const;
   [[noreturn]] void fail(const char* who, std::size_t i, const std::string& what) const;
