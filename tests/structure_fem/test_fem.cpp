@@ -308,19 +308,25 @@ TEST(ElementResults, PlaneElementStressFollowsBeamTheory) {
 
 namespace {
 
+// Frame displacements of a rigid turn by `a` about the origin (the beam's root).
+Eigen::VectorXd rigid_turn(const fem::Mesh& m, double a) {
+  Eigen::VectorXd y(m.dofs());
+  for (int n = 0; n < m.nodes(); ++n) {
+    y[3 * n] = std::cos(a) * m.x[n] - std::sin(a) * m.y[n] - m.x[n];
+    y[3 * n + 1] = std::sin(a) * m.x[n] + std::cos(a) * m.y[n] - m.y[n];
+    y[3 * n + 2] = a;
+  }
+  return y;
+}
+
 // The wetted surface of a co-rotational beam: its points ride on the nodes at the face offset,
 // so a rigid turn of the whole beam moves every point as the rigid turn of its position.
 TEST(BeamSurface, RigidTurnMovesEveryPointRigidly) {
   const fem::Model model(corotational_cantilever());
   const auto& m = model.mesh();
-  const double a = 1.0;  // rad, about the root at the origin
+  const double a = 1.0;  // rad
   const double c = std::cos(a), s = std::sin(a);
-  Eigen::VectorXd y(m.dofs()), v = Eigen::VectorXd::Zero(m.dofs());
-  for (int n = 0; n < m.nodes(); ++n) {
-    y[3 * n] = c * m.x[n] - s * m.y[n] - m.x[n];
-    y[3 * n + 1] = s * m.x[n] + c * m.y[n] - m.y[n];
-    y[3 * n + 2] = a;
-  }
+  const Eigen::VectorXd y = rigid_turn(m, a), v = Eigen::VectorXd::Zero(m.dofs());
   const std::size_t points = m.interface.size();
   std::vector<double> d(2 * points), u(2 * points);
   model.interface_motion(y, v, d, u);
@@ -341,12 +347,7 @@ TEST(BeamSurface, UniformPressurePushesTowardTheRootAndTurnsWithTheBeam) {
   const double p = 1000.0, t = m.thickness;
   const std::vector<double> pressure(m.interface.size(), p);
   for (const double a : {0.0, 0.7}) {
-    Eigen::VectorXd y(m.dofs());
-    for (int n = 0; n < m.nodes(); ++n) {
-      y[3 * n] = std::cos(a) * m.x[n] - std::sin(a) * m.y[n] - m.x[n];
-      y[3 * n + 1] = std::sin(a) * m.x[n] + std::cos(a) * m.y[n] - m.y[n];
-      y[3 * n + 2] = a;
-    }
+    const Eigen::VectorXd y = rigid_turn(m, a);
     Eigen::VectorXd f = Eigen::VectorXd::Zero(m.dofs());
     model.add_pressure_load(pressure, y, f);
     double fx = 0.0, fy = 0.0;
