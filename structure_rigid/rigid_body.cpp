@@ -8,6 +8,7 @@ namespace mpsfem::rigid {
 RigidBody::RigidBody(const config::Case& cfg) {
   const config::RigidStructure& r = cfg.structure().rigid();
   mass_ = {r.mass(), r.mass(), r.moment_of_inertia()};
+  forced_ = r.forced_motion();
   free_ = {r.fix_x() ? 0.0 : 1.0, r.fix_y() ? 0.0 : 1.0, r.fix_rotation() ? 0.0 : 1.0};
   gravity_load_ = {r.mass() * cfg.gravity().x(), r.mass() * cfg.gravity().y(), 0.0};
   const config::Circle& c = cfg.body().circle();
@@ -65,6 +66,7 @@ Eigen::Vector3d RigidBody::resultant(const wire::InterfaceLoad& load) const {
 }
 
 Eigen::Vector3d RigidBody::acceleration(const Eigen::Vector3d& fluid_load) const {
+  if (forced_) return Eigen::Vector3d::Zero();
   return (fluid_load + gravity_load_).cwiseQuotient(mass_).cwiseProduct(free_);
 }
 

@@ -43,6 +43,7 @@ class RigidBody {
 
   Eigen::Vector3d mass_;  // m, m, I
   Eigen::Vector3d free_;  // 1 for a free degree of freedom, 0 for a fixed one
+  bool forced_ = false;   // moves at its initial velocity whatever the load
   Eigen::Vector3d gravity_load_;
   Eigen::Vector3d q0_, q_, v_, a_;
   bool started_ = false;

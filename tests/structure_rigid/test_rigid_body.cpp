@@ -1,5 +1,5 @@
 // The rigid body alone: Newmark (Eqs. 14-15) is exact for constant acceleration, and a uniform
-// pressure has no resultant.
+// pressure has no resultant; a forced body ignores its load.
 #include <gtest/gtest.h>
 
 #include "structure_rigid/rigid_body.hpp"
@@ -45,6 +45,17 @@ TEST(RigidBody, FixedDegreesOfFreedomStayPut) {
   body.step(1e-3, Eigen::Vector3d(0.0, 100.0, 1.0));
   EXPECT_EQ(body.q().y(), 1.0);
   EXPECT_GT(body.q().z(), 0.0);
+}
+
+TEST(RigidBody, ForcedMotionKeepsItsVelocityUnderLoad) {
+  auto c = free_body();
+  c.mutable_structure()->mutable_rigid()->set_forced_motion(true);
+  mpsfem::rigid::RigidBody body(c);
+  for (int i = 0; i < 100; ++i) body.step(1e-3, Eigen::Vector3d(10.0, 3000.0, 1.0));
+  EXPECT_NEAR(body.q().y(), 1.0 - 2.955 * 0.1, 1e-12);
+  EXPECT_EQ(body.v().y(), -2.955);
+  EXPECT_EQ(body.q().x(), 0.0);
+  EXPECT_EQ(body.q().z(), 0.0);
 }
 
 }  // namespace
