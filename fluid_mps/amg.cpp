@@ -12,6 +12,10 @@ constexpr double kStrength = 0.5;        // strong: |a_ij| >= kStrength max_k |a
 constexpr double kOmega = 0.6;           // Jacobi damping
 constexpr int kSweeps = 2;               // pre- and post-smoothing sweeps
 constexpr double kOverCorrection = 2.0;  // plain aggregation under-corrects smooth errors
+// The V-cycle runs on the PPE's nearest ring only: entries with |a_ij| >= kDrop sqrt(a_ii a_jj)
+// (the 8 nearest of the 48 lattice neighbours of the 4.01 l0 Laplacian), the rest lumped onto
+// the diagonal so that row sums, and with them the smooth modes' null space, are kept.
+constexpr double kDrop = 0.04;
 
 void residual(const CsrMatrix& a, const std::vector<double>& x, const std::vector<double>& b,
               std::vector<double>& r) {
@@ -26,11 +30,47 @@ void residual(const CsrMatrix& a, const std::vector<double>& x, const std::vecto
 
 }  // namespace
 
+// A graph Laplacian of the kept pairs plus the same Dirichlet part as A: symmetric positive
+// definite, and spectrally equivalent to A, so it preconditions A's conjugate gradients at a
+// fifth of the memory traffic per sweep. A row that would keep no diagonal keeps A's.
+void Amg::sparsify(const CsrMatrix& a, CsrMatrix& kept) {
+  const std::size_t n = a.rows();
+  diagonal_.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::int64_t k = a.row[i]; k < a.row[i + 1]; ++k)
+      if (a.col[k] == static_cast<std::int32_t>(i)) diagonal_[i] = a.val[k];
+  kept.row.resize(n + 1);
+  kept.col.resize(a.col.size());
+  kept.val.resize(a.val.size());
+  std::int64_t m = 0;
+  kept.row[0] = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    double lumped = 0.0;
+    std::int64_t diagonal = -1;
+    for (std::int64_t k = a.row[i]; k < a.row[i + 1]; ++k) {
+      const std::int32_t j = a.col[k];
+      if (j == static_cast<std::int32_t>(i)) {
+        diagonal = m;
+      } else if (std::fabs(a.val[k]) < kDrop * std::sqrt(diagonal_[i] * diagonal_[j])) {
+        lumped += a.val[k];
+        continue;
+      }
+      kept.col[m] = j;
+      kept.val[m++] = a.val[k];
+    }
+    const double d = kept.val[diagonal] + lumped;
+    kept.val[diagonal] = d > 1e-12 * diagonal_[i] ? d : diagonal_[i];
+    kept.row[i + 1] = m;
+  }
+  kept.col.resize(m);
+  kept.val.resize(m);
+}
+
 void Amg::setup(const CsrMatrix& a) {
   // The hierarchy is rebuilt every step (the particles move) into the same Level objects, so
   // that after the first steps no level allocates.
   if (levels_.empty()) levels_.emplace_back();
-  levels_[0].a = a;
+  sparsify(a, levels_[0].a);
   used_ = 1;
   while (true) {
     Level& fine = levels_[used_ - 1];

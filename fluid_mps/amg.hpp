@@ -1,5 +1,6 @@
 #pragma once
-// Algebraic multigrid preconditioner for the PPE: plain aggregation of strongly connected
+// Algebraic multigrid preconditioner for the PPE: on the PPE matrix's nearest ring (the rest
+// lumped onto the diagonal), plain aggregation of strongly connected
 // particles (the nearest ring of the Laplacian's support), Galerkin coarse matrices, damped
 // Jacobi smoothing (parallel), and a dense Cholesky solve on the coarsest level. One symmetric
 // V-cycle is applied per conjugate-gradient iteration, so the iteration count stays nearly flat
@@ -25,6 +26,7 @@ class Amg {
     std::vector<std::int32_t> aggregate;  // fine row -> coarse row
     std::vector<double> x, b, r;          // work vectors
   };
+  void sparsify(const CsrMatrix& a, CsrMatrix& kept);
   void build_coarse(Level& fine, Level& coarse);
   void cycle(std::size_t level);
 
@@ -35,6 +37,7 @@ class Amg {
   std::vector<std::int32_t> marker_;
   std::vector<std::int32_t> members_, member_start_, cursor_;  // fine rows by aggregate
   std::vector<double> row_max_;
+  std::vector<double> diagonal_;
 };
 
 }  // namespace mpsfem::mps

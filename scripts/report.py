@@ -64,6 +64,24 @@ def campbell_weynberg(s_over_d):
     return 5.15 / (1 + 19 * s_over_d) + 0.55 * s_over_d
 
 
+def windowed(s, values, window):
+    """The impulse of `values` (one per coupling step, each held over the step that ends at its t)
+    over consecutive windows of the given length, divided by the window: a time average that keeps
+    the impulse, with the penetration at each window's end."""
+    if window <= 0.0:
+        return {"cs": list(values), "penetration": list(s["penetration"])}
+    out = {"cs": [], "penetration": []}
+    impulse, start, previous = 0.0, s["t"][0], s["t"][0]
+    for t, v, p in zip(s["t"][1:], values[1:], s["penetration"][1:]):
+        impulse += v * (t - previous)
+        previous = t
+        if t - start >= window * (1 - 1e-9):
+            out["cs"].append(impulse / (t - start))
+            out["penetration"].append(p)
+            impulse, start = 0.0, t
+    return out
+
+
 def run_time(paper_t, v0, l0):
     """The paper's time after release as a time of our runs, which start at impact less the one
     l0 of air between body and water: the fall takes V0 / g."""
@@ -206,11 +224,17 @@ def main(argv):
 
         fig, ax = plt.subplots(figsize=(6, 4))
         # Normalized with the body's current speed V(t) rather than V0, so that a decelerating
-        # body compares with the constant-speed references.
+        # body compares with the constant-speed references. Faint: each coupling step; solid: the
+        # impulse over windows of l0 / V0 (the body's travel of one particle spacing, the finest
+        # time on which the particle contact can resolve a force), divided by the window.
         for n, s in entry.items():
             v0 = abs(s["vy"][0])
+            window = (case_value(data[n], "l0") or 0.0) / v0
             cs = [c * (v0 / v) ** 2 if abs(v) > 1e-3 else 0.0 for c, v in zip(s["cd"], s["vy"])]
-            ax.plot([p / D for p in s["penetration"]], cs, label=n, lw=0.8)
+            line, = ax.plot([p / D for p in s["penetration"]], cs, lw=0.4, alpha=0.35)
+            w = windowed(s, cs, window)
+            ax.plot([p / D for p in w["penetration"]], w["cs"], color=line.get_color(), lw=1.2,
+                    label=f"{n} (over {1e3 * window:.2f} ms)")
         x = [i / 200 for i in range(0, 101)]
         ax.plot(x, [math.pi * (1 - 2 * v) for v in x], "k--", label="von Karman")
         ax.plot(x, [campbell_weynberg(v) for v in x], "k:", label="Campbell & Weynberg")
@@ -219,10 +243,20 @@ def main(argv):
         ax.set_ylim(0, 10)
         finish(fig, ax, os.path.join(to, "force_coefficient.png"), "s / D", "Cs = F / (0.5 rho V(t)^2 D)")
         lines += ["## Slamming force coefficient", "", "![force coefficient](force_coefficient.png)", "",
-                  "| run | peak Cs (with V0) | s/D at peak | final penetration (m) |", "|---|---|---|---|"]
+                  "Peaks with V0 (the paper's Cd); 'windowed': the impulse over windows of l0 / V0 divided by the",
+                  "window; the columns at s/D with the body's current speed V(t).", "",
+                  "| run | peak Cs, one step | peak Cs, windowed | s/D there | windowed Cs with V(t) at s/D = 0.1, 0.2, 0.3 (Campbell & Weynberg 1.83, 1.18, 0.93) | final penetration (m) |",
+                  "|---|---|---|---|---|---|"]
         for n, s in entry.items():
-            k = max(range(len(s["cd"])), key=lambda i: s["cd"][i])
-            lines.append(f"| {n} | {s['cd'][k]:.2f} | {s['penetration'][k] / D:.3f} | {s['penetration'][-1]:.4f} |")
+            v0 = abs(s["vy"][0])
+            w = windowed(s, s["cd"], (case_value(data[n], "l0") or 0.0) / v0)
+            k = max(range(len(w["cs"])), key=lambda i: w["cs"][i])
+            cs = [c * (v0 / v) ** 2 if abs(v) > 1e-3 else 0.0 for c, v in zip(s["cd"], s["vy"])]
+            wv = windowed(s, cs, (case_value(data[n], "l0") or 0.0) / v0)
+            at = [next((c for c, p in zip(wv["cs"], wv["penetration"]) if p / D >= q), float("nan"))
+                  for q in (0.1, 0.2, 0.3)]
+            lines.append(f"| {n} | {max(s['cd']):.2f} | {w['cs'][k]:.2f} | {w['penetration'][k] / D:.3f} | "
+                         + ", ".join(f"{c:.2f}" for c in at) + f" | {s['penetration'][-1]:.4f} |")
         lines.append("")
 
     lines += water_entry_section(data, entry, to)
