@@ -1,10 +1,9 @@
 #pragma once
-// Algebraic multigrid preconditioner for the PPE: on the PPE matrix's nearest ring (the rest
-// lumped onto the diagonal), plain aggregation of strongly connected
-// particles (the nearest ring of the Laplacian's support), Galerkin coarse matrices, damped
-// Jacobi smoothing (parallel), and a dense Cholesky solve on the coarsest level. One symmetric
-// V-cycle is applied per conjugate-gradient iteration, so the iteration count stays nearly flat
-// as the resolution grows.
+// Algebraic multigrid preconditioner for the PPE, built on the matrix's nearest ring (the rest
+// lumped onto the diagonal): plain aggregation of strongly connected particles, Galerkin coarse
+// matrices, damped Jacobi smoothing (parallel), and a dense Cholesky solve on the coarsest
+// level. One symmetric V-cycle is applied per conjugate-gradient iteration, so the iteration
+// count stays flat as the resolution grows.
 #include <Eigen/Dense>
 #include <cstdint>
 #include <vector>
