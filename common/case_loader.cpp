@@ -145,6 +145,8 @@ void check_fluid(const Checker& c, const Section& fluid, bool coupled) {
   c.non_negative(fluid, "kinematic_viscosity");
   c.range(fluid, "cfl", 0.0, 1.0, false, "Eq. 20 needs 0 < C < 1");
   c.range(fluid, "gamma", 0.0, 1.0, true, "the source-term weight of Eq. 8 lies in [0, 1]");
+  c.range(fluid, "divergence_relaxation", std::numeric_limits<double>::min(), 1.0, true,
+          "lies in (0, 1]");
   c.non_negative(fluid, "fixed_dt");
   c.range(fluid, "snapshot_every", 1, 1e9, true, "must be at least 1");
   c.range(fluid, "series_every", 1, 1e9, true, "must be at least 1");

@@ -233,9 +233,10 @@ void Solver::assemble_ppe(double dt) {
   ppe_.col.resize(ppe_.row[rows]);
   ppe_.val.resize(ppe_.row[rows]);
 
-  // Eq. 6 (negated, so that the matrix is positive definite) and the mixed source of Eq. 8.
+  // Eq. 6 (negated, so that the matrix is positive definite) and the mixed source of Eq. 8, its
+  // divergence part relaxed by fluid.divergence_relaxation.
   const double lap_coef = 2.0 * kDim / (model_.n0_lap * model_.lambda);
-  const double rho = f.density(), gamma = f.gamma();
+  const double rho = f.density(), gamma = f.gamma(), alpha = f.divergence_relaxation();
 #pragma omp parallel for schedule(static)
   for (std::int32_t row = 0; row < rows; ++row) {
     const std::size_t i = particle_of_row_[row];
@@ -268,7 +269,7 @@ void Solver::assemble_ppe(double dt) {
       ppe_.val[b] = v;
     }
     const double div = velocity_divergence(ps_, neighbors_, i, model_.re_small, model_.n0_small);
-    const double source = (1.0 - gamma) * rho / dt * div -
+    const double source = alpha * (1.0 - gamma) * rho / dt * div -
                           gamma * rho / (dt * dt) * (ps_.n[i] - model_.n0_small) / model_.n0_small;
     rhs_[row] = -source;
     unknowns_[row] = ps_.p[i];  // warm start

@@ -149,6 +149,61 @@ def water_entry_section(data, entry, to):
     return lines
 
 
+def case_name(run):
+    path = os.path.join(run, "input.case")
+    if os.path.exists(path):
+        with open(path) as f:
+            for line in f:
+                if line.startswith("name:"):
+                    return line.split('"')[1]
+    return None
+
+
+def resolution_section(data, entry, to):
+    """Runs of one case at several l0 (the same case name): wall time, penetration at the end
+    and windowed peak Cs, with errors against the finest run and against the Richardson
+    extrapolation of the three finest (order from their differences), and error against run time."""
+    groups = {}
+    for n, s in entry.items():
+        l0 = case_value(data[n], "l0")
+        wall = os.path.join(data[n], "coupler_series.csv")
+        if l0 and case_name(data[n]) and os.path.exists(wall):
+            groups.setdefault(case_name(data[n]), []).append((l0, n, sum(series(wall)["step_seconds"])))
+    lines = []
+    for name, runs in groups.items():
+        if len({l0 for l0, _, _ in runs}) < 3:
+            continue
+        runs.sort(reverse=True)
+        pen = [entry[n]["penetration"][-1] for _, n, _ in runs]
+        a, b, c = pen[-3:]  # coarse to fine, each l0 half the last
+        ratio = (b - a) / (c - b) if c != b else float("inf")
+        order = math.log2(ratio) if ratio > 1 else float("nan")
+        extrapolated = c + (c - b) / (ratio - 1) if ratio > 1 else float("nan")
+        t_end = entry[runs[-1][1]]["t"][-1]
+        lines += [f"## Resolution study: {name}", "",
+                  f"Penetration at t = {t_end:g} s; observed order {order:.2f}, Richardson extrapolation "
+                  f"{extrapolated:.4f} m.", "",
+                  "| l0 (mm) | coupling steps | wall time (s) | penetration (m) | against the finest | against the extrapolation | windowed peak Cs |",
+                  "|---|---|---|---|---|---|---|"]
+        errors = []
+        for (l0, n, wall), p in zip(runs, pen):
+            s = entry[n]
+            w = windowed(s, s["cd"], l0 / abs(s["vy"][0]))
+            e = (p - extrapolated) / extrapolated
+            errors.append((wall, abs(e)))
+            lines.append(f"| {1e3 * l0:g} | {len(s['t']) - 1} | {wall:.0f} | {p:.4f} | "
+                         f"{100 * (p - pen[-1]) / pen[-1]:+.1f}% | {100 * e:+.1f}% | {max(w['cs']):.2f} |")
+        lines.append("")
+        fig, ax = plt.subplots(figsize=(5, 3.5))
+        ax.loglog([w for w, _ in errors], [100 * e for _, e in errors], "o-", label=name)
+        for (l0, _, _), (w, e) in zip(runs, errors):
+            ax.annotate(f"{1e3 * l0:g} mm", (w, 100 * e), fontsize=7)
+        png = f"resolution_{name}.png"
+        finish(fig, ax, os.path.join(to, png), "wall time (s)", "penetration error (%, against the extrapolation)")
+        lines += [f"![resolution]({png})", ""]
+    return lines
+
+
 def entry_all(data):
     return {n: series(os.path.join(r, "structure_series.csv")) for n, r in data.items()
             if os.path.exists(os.path.join(r, "structure_series.csv"))}
@@ -260,6 +315,7 @@ def main(argv):
         lines.append("")
 
     lines += water_entry_section(data, entry, to)
+    lines += resolution_section(data, entry, to)
 
     rings = {n: s for n, s in entry.items() if "d_vertical" in s}
     if rings:
