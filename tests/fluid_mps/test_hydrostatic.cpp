@@ -1,7 +1,9 @@
-// Still water 0.3 m deep at l0 = 10 mm, 1 s: the pressure is hydrostatic and the water stays put.
+// Still water 0.3 m deep at l0 = 10 mm, 1 s: the pressure is hydrostatic and steady, and the
+// water stays put.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "tests/fluid_mps/run_fluid.hpp"
@@ -17,15 +19,24 @@ TEST(Hydrostatic, PressureIsRhoGhAndTheSurfaceStaysFlat) {
   const auto& probe = cfg.fluid().probes(0).point();
   const double rho = cfg.fluid().density(), g = 9.81, l0 = cfg.fluid().l0();
   const double level = cfg.fluid().water(0).upper().y();
-  double p_sum = 0.0;
+  double p_sum = 0.0, flip_sum = 0.0, last = 0.0;
   int p_count = 0;
   mpsfem::testing::run_fluid(cfg, solver, [&](const mps::Solver& s) {
     if (s.time() < 0.5) return;  // time average over the second half second
-    p_sum += s.probe_pressure(probe.x(), probe.y());
+    const double p = s.probe_pressure(probe.x(), probe.y());
+    if (p_count > 0) flip_sum += 0.25 * (p - last) * (p - last);
+    last = p;
+    p_sum += p;
     ++p_count;
   });
   const double expected = rho * g * (level - probe.y());
   EXPECT_NEAR(p_sum / p_count, expected, 0.05 * expected);
+  // Steady from step to step: half the change between successive steps, RMS, stays under 2% of
+  // rho g h (0.50% measured; with the paper's unrelaxed source, divergence_relaxation = 1, the
+  // probe flips by 3.7% every step and the bottom particles by 20%).
+  const double flip = std::sqrt(flip_sum / (p_count - 1));
+  RecordProperty("pressure_flip", std::to_string(flip / expected));
+  EXPECT_LT(flip, 0.02 * expected);
 
   // Pressure grows with depth: layer averages of the interior pressure, 5 l0 thick, decrease
   // upward; and no fluid particle has left the tank.
