@@ -328,16 +328,19 @@ def main(argv):
 
     # Peak force coefficient against Young's modulus (Fig. 13) and peak diameter change against
     # impact velocity (Fig. 15), for the runs whose cases say so.
-    by_e = [(case_value(data[n], "youngs_modulus"), max(s["cd"]), n) for n, s in entry.items()]
+    def peak(n, s):  # windowed over l0 / V0, as in the force-coefficient table
+        return max(windowed(s, s["cd"], (case_value(data[n], "l0") or 0.0) / abs(s["vy"][0]))["cs"])
+
+    by_e = [(case_value(data[n], "youngs_modulus"), peak(n, s), n) for n, s in entry.items()]
     by_e = sorted((e, c, n) for e, c, n in by_e if e is not None)
     if len(by_e) > 1:
         fig, ax = plt.subplots(figsize=(6, 4))
         ax.plot([e / 1e9 for e, _, _ in by_e], [c for _, c, _ in by_e], "o-", label="elastic shells")
-        rigid = [max(s["cd"]) for n, s in entry.items() if case_value(data[n], "youngs_modulus") is None
+        rigid = [peak(n, s) for n, s in entry.items() if case_value(data[n], "youngs_modulus") is None
                  and "half_buoyant" in n and "fall" not in n]
         if rigid:
             ax.axhline(rigid[0], color="k", ls="--", label="rigid")
-        finish(fig, ax, os.path.join(to, "peak_force_vs_modulus.png"), "E (GPa)", "peak Cs")
+        finish(fig, ax, os.path.join(to, "peak_force_vs_modulus.png"), "E (GPa)", "peak Cs (windowed over l0 / V0)")
         lines += ["## Peak force coefficient against Young's modulus", "",
                   "![peak force](peak_force_vs_modulus.png)", ""]
     speeds = []

@@ -23,7 +23,7 @@ def with_fluid(text, line):
 
 
 def variant(base, cfl=None, fixed_dt=None, gamma=None, modulus=None, speed=None, rule=None, transfer=None,
-            max_dt=None):
+            max_dt=None, alpha=None):
     with open(base) as f:
         text = f.read()
     if cfl is not None:
@@ -32,6 +32,8 @@ def variant(base, cfl=None, fixed_dt=None, gamma=None, modulus=None, speed=None,
         text = with_fluid(text, f"fixed_dt: {fixed_dt}")
     if gamma is not None:
         text = with_fluid(text, f"gamma: {gamma}")
+    if alpha is not None:
+        text = with_fluid(text, f"divergence_relaxation: {alpha}")
     if modulus is not None:
         text = re.sub(r"youngs_modulus: \S+", f"youngs_modulus: {modulus}", text)
     if speed is not None:
@@ -57,6 +59,9 @@ def runs():
     for g in (0.0, 0.01, 0.05, 0.2):
         out.append((f"gamma{g}_entry", ENTRY, dict(gamma=g), {"gamma": g}))
         out.append((f"gamma{g}_dam", DAM, dict(gamma=g), {"gamma": g}))
+    for a in (0.25, 0.5, 1.0):
+        out.append((f"alpha{a}_entry", ENTRY, dict(alpha=a), {"alpha": a}))
+        out.append((f"alpha{a}_dam", DAM, dict(alpha=a), {"alpha": a}))
     for v in (2, 4, 6, 8, 10):
         out.append((f"speed{v}", ENTRY, dict(speed=v), {"V0": v}))
     for k in (1, 2, 4, 8):
