@@ -75,6 +75,34 @@ TEST(WaterEntryRigid, NeutralBuoyantCylinderPenetratesDeeper) {
   EXPECT_GT(r.structure.at("penetration").back(), half.structure.at("penetration").back());
 }
 
+// At constant speed the water's momentum is the added mass's, m_a(s) V: the impulse of the load
+// up to s/D = 0.1 lies between von Karman's and 1.25 times Wagner's (measured: 0.99 Wagner; the
+// paper's unrelaxed source gives 1.27 and fails). Past the slam the drag never vanishes: every
+// step carries a load (the unrelaxed source leaves 6 of them without).
+TEST(WaterEntryRigid, ForcedEntryImpulseIsTheAddedMassMomentum) {
+  const Result r = run("water_entry_rigid_constant_velocity_coarse", "structure_rigid");
+  const auto& t = r.structure.at("t");
+  const auto& fy = r.structure.at("fy");
+  const auto& pen = r.structure.at("penetration");
+  double impulse = 0.0;
+  int unloaded = 0, after = 0;
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    EXPECT_DOUBLE_EQ(r.structure.at("vy")[i], -kV0);
+    const double depth = pen[i] / (2 * kR);
+    if (depth <= 0.1) impulse += fy[i] * (t[i] - t[i - 1]);
+    if (depth >= 0.2 && depth <= 0.5) {
+      ++after;
+      unloaded += fy[i] <= 0.0;
+    }
+  }
+  const double s = 0.1 * 2 * kR, m_wagner = kRho * std::numbers::pi / 2.0 * 4.0 * kR * s;
+  const double m_karman = kRho * std::numbers::pi / 2.0 * (2.0 * kR * s - s * s);
+  EXPECT_GT(impulse, m_karman * kV0);
+  EXPECT_LT(impulse, 1.25 * m_wagner * kV0);
+  EXPECT_GT(after, 10);
+  EXPECT_EQ(unloaded, 0);
+}
+
 TEST(WaterEntryElastic, ShellCompressesVerticallyAndWidensHorizontally) {
   const Result r = run("water_entry_elastic_e1_frame_coarse", "structure_fem");
   expect_forces_balance(r.coupler);
