@@ -74,6 +74,12 @@ TEST(CaseLoader, CflOutsideItsRangeIsRefused) {
   EXPECT_NE(e.find(":7: fluid.cfl = 1.5"), std::string::npos) << e;
 }
 
+TEST(CaseLoader, DivergenceRelaxationOfZeroIsRefused) {
+  const std::string e =
+      error_of(replace(kGood, "l0: 0.01", "l0: 0.01\n  divergence_relaxation: 0"));
+  EXPECT_NE(e.find(":7: fluid.divergence_relaxation = 0: lies in (0, 1]"), std::string::npos) << e;
+}
+
 std::string gate_case() {
   std::ifstream in(std::string(MPSFEM_SOURCE_DIR) + "/cases/elastic_gate_coarse.case");
   std::stringstream text;
