@@ -14,6 +14,7 @@ GATE_TIMES = [0.04, 0.08, 0.12, 0.16, 0.20, 0.24]  # s, the snapshots of the gat
 # The paper's snapshot times (Figs. 8, 10, 12), counted from the release 0.5 m above the water.
 PAPER_TIMES = {"half": [0.305, 0.320, 0.330, 0.385], "neutral": [0.315, 0.390, 0.410, 0.500]}
 G = 9.81
+V0_H05 = math.sqrt(2 * G * (0.5 - 0.055))  # impact speed from the paper's first drop height
 
 
 def snapshots(path):
@@ -83,9 +84,10 @@ def windowed(s, values, window):
 
 
 def run_time(paper_t, v0, l0):
-    """The paper's time after release as a time of our runs, which start at impact less the one
-    l0 of air between body and water: the fall takes V0 / g."""
-    return paper_t - v0 / G + l0 / v0
+    """The paper's time after release (from H = 0.5 m: the fall takes V0(0.5 m) / g) as a time of
+    our runs, which start at impact less the one l0 of air between body and water. Runs of other
+    drop heights (Fig. 14) are shown at the same times after impact."""
+    return paper_t - V0_H05 / G + l0 / v0
 
 
 def water_entry_section(data, entry, to):
