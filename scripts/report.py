@@ -14,6 +14,7 @@ GATE_TIMES = [0.04, 0.08, 0.12, 0.16, 0.20, 0.24]  # s, the snapshots of the gat
 # The paper's snapshot times (Figs. 8, 10, 12), counted from the release 0.5 m above the water.
 PAPER_TIMES = {"half": [0.305, 0.320, 0.330, 0.385], "neutral": [0.315, 0.390, 0.410, 0.500]}
 G = 9.81
+SLAM = 0.25  # s/D up to which a force peak counts as the slam's (a ringing shell slaps later)
 V0_H05 = math.sqrt(2 * G * (0.5 - 0.055))  # impact speed from the paper's first drop height
 
 
@@ -302,12 +303,13 @@ def main(argv):
         lines += ["## Slamming force coefficient", "", "![force coefficient](force_coefficient.png)", "",
                   "Peaks with V0 (the paper's Cd); 'windowed': the impulse over windows of l0 / V0 divided by the",
                   "window; the columns at s/D with the body's current speed V(t).", "",
-                  "| run | peak Cs, one step | peak Cs, windowed | s/D there | windowed Cs with V(t) at s/D = 0.1, 0.2, 0.3 (Campbell & Weynberg 1.83, 1.18, 0.93) | final penetration (m) |",
+                  "| run | peak Cs, one step | slam peak Cs, windowed (s/D <= 0.25) | s/D there | windowed Cs with V(t) at s/D = 0.1, 0.2, 0.3 (Campbell & Weynberg 1.83, 1.18, 0.93) | final penetration (m) |",
                   "|---|---|---|---|---|---|"]
         for n, s in entry.items():
             v0 = abs(s["vy"][0])
             w = windowed(s, s["cd"], (case_value(data[n], "l0") or 0.0) / v0)
-            k = max(range(len(w["cs"])), key=lambda i: w["cs"][i])
+            k = max((i for i in range(len(w["cs"])) if w["penetration"][i] <= SLAM * D),
+                    key=lambda i: w["cs"][i])
             cs = [c * (v0 / v) ** 2 if abs(v) > 1e-3 else 0.0 for c, v in zip(s["cd"], s["vy"])]
             wv = windowed(s, cs, (case_value(data[n], "l0") or 0.0) / v0)
             at = [next((c for c, p in zip(wv["cs"], wv["penetration"]) if p / D >= q), float("nan"))
@@ -331,7 +333,8 @@ def main(argv):
     # Peak force coefficient against Young's modulus (Fig. 13) and peak diameter change against
     # impact velocity (Fig. 15), for the runs whose cases say so.
     def peak(n, s):  # windowed over l0 / V0, as in the force-coefficient table
-        return max(windowed(s, s["cd"], (case_value(data[n], "l0") or 0.0) / abs(s["vy"][0]))["cs"])
+        w = windowed(s, s["cd"], (case_value(data[n], "l0") or 0.0) / abs(s["vy"][0]))
+        return max(c for c, p in zip(w["cs"], w["penetration"]) if p <= SLAM * D)
 
     by_e = [(case_value(data[n], "youngs_modulus"), peak(n, s), n) for n, s in entry.items()]
     by_e = sorted((e, c, n) for e, c, n in by_e if e is not None)
