@@ -84,6 +84,25 @@ def windowed(s, values, window):
     return out
 
 
+def contact_window(run, s):
+    """l0 / V0: the body's travel of one particle spacing, the finest time on which a particle
+    contact can resolve a force."""
+    return (case_value(run, "l0") or 0.0) / abs(s["vy"][0])
+
+
+def cs_current_speed(s):
+    """Cs normalized with the body's current speed V(t) rather than V0, so that a decelerating
+    body compares with the constant-speed references."""
+    v0 = abs(s["vy"][0])
+    return [c * (v0 / v) ** 2 if abs(v) > 1e-3 else 0.0 for c, v in zip(s["cd"], s["vy"])]
+
+
+def slam_peak(w):
+    """Index of the largest windowed value up to s/D = SLAM."""
+    return max((i for i in range(len(w["cs"])) if w["penetration"][i] <= SLAM * D),
+               key=lambda i: w["cs"][i])
+
+
 def run_time(paper_t, v0, l0):
     """The paper's time after release (from H = 0.5 m: the fall takes V0(0.5 m) / g) as a time of
     our runs, which start at impact less the one l0 of air between body and water. Runs of other
@@ -186,16 +205,16 @@ def resolution_section(data, entry, to):
         lines += [f"## Resolution study: {name}", "",
                   f"Penetration at t = {t_end:g} s; observed order {order:.2f}, Richardson extrapolation "
                   f"{extrapolated:.4f} m.", "",
-                  "| l0 (mm) | coupling steps | wall time (s) | penetration (m) | against the finest | against the extrapolation | windowed peak Cs |",
+                  "| l0 (mm) | coupling steps | wall time (s) | penetration (m) | against the finest | against the extrapolation | windowed slam peak Cs |",
                   "|---|---|---|---|---|---|---|"]
         errors = []
         for (l0, n, wall), p in zip(runs, pen):
             s = entry[n]
-            w = windowed(s, s["cd"], l0 / abs(s["vy"][0]))
+            w = windowed(s, s["cd"], contact_window(data[n], s))
             e = (p - extrapolated) / extrapolated
             errors.append((wall, abs(e)))
             lines.append(f"| {1e3 * l0:g} | {len(s['t']) - 1} | {wall:.0f} | {p:.4f} | "
-                         f"{100 * (p - pen[-1]) / pen[-1]:+.1f}% | {100 * e:+.1f}% | {max(w['cs']):.2f} |")
+                         f"{100 * (p - pen[-1]) / pen[-1]:+.1f}% | {100 * e:+.1f}% | {w['cs'][slam_peak(w)]:.2f} |")
         lines.append("")
         fig, ax = plt.subplots(figsize=(5, 3.5))
         ax.loglog([w for w, _ in errors], [100 * e for _, e in errors], "o-", label=name)
@@ -281,14 +300,11 @@ def main(argv):
         lines += ["## Penetration depth", "", "![penetration](penetration.png)", ""]
 
         fig, ax = plt.subplots(figsize=(6, 4))
-        # Normalized with the body's current speed V(t) rather than V0, so that a decelerating
-        # body compares with the constant-speed references. Faint: each coupling step; solid: the
-        # impulse over windows of l0 / V0 (the body's travel of one particle spacing, the finest
-        # time on which the particle contact can resolve a force), divided by the window.
+        # Faint: each coupling step; solid: the impulse over windows of l0 / V0, divided by the
+        # window.
         for n, s in entry.items():
-            v0 = abs(s["vy"][0])
-            window = (case_value(data[n], "l0") or 0.0) / v0
-            cs = [c * (v0 / v) ** 2 if abs(v) > 1e-3 else 0.0 for c, v in zip(s["cd"], s["vy"])]
+            window = contact_window(data[n], s)
+            cs = cs_current_speed(s)
             line, = ax.plot([p / D for p in s["penetration"]], cs, lw=0.4, alpha=0.35)
             w = windowed(s, cs, window)
             ax.plot([p / D for p in w["penetration"]], w["cs"], color=line.get_color(), lw=1.2,
@@ -306,12 +322,9 @@ def main(argv):
                   "| run | peak Cs, one step | slam peak Cs, windowed (s/D <= 0.25) | s/D there | windowed Cs with V(t) at s/D = 0.1, 0.2, 0.3 (Campbell & Weynberg 1.83, 1.18, 0.93) | final penetration (m) |",
                   "|---|---|---|---|---|---|"]
         for n, s in entry.items():
-            v0 = abs(s["vy"][0])
-            w = windowed(s, s["cd"], (case_value(data[n], "l0") or 0.0) / v0)
-            k = max((i for i in range(len(w["cs"])) if w["penetration"][i] <= SLAM * D),
-                    key=lambda i: w["cs"][i])
-            cs = [c * (v0 / v) ** 2 if abs(v) > 1e-3 else 0.0 for c, v in zip(s["cd"], s["vy"])]
-            wv = windowed(s, cs, (case_value(data[n], "l0") or 0.0) / v0)
+            w = windowed(s, s["cd"], contact_window(data[n], s))
+            k = slam_peak(w)
+            wv = windowed(s, cs_current_speed(s), contact_window(data[n], s))
             at = [next((c for c, p in zip(wv["cs"], wv["penetration"]) if p / D >= q), float("nan"))
                   for q in (0.1, 0.2, 0.3)]
             lines.append(f"| {n} | {max(s['cd']):.2f} | {w['cs'][k]:.2f} | {w['penetration'][k] / D:.3f} | "
@@ -333,8 +346,8 @@ def main(argv):
     # Peak force coefficient against Young's modulus (Fig. 13) and peak diameter change against
     # impact velocity (Fig. 15), for the runs whose cases say so.
     def peak(n, s):  # windowed over l0 / V0, as in the force-coefficient table
-        w = windowed(s, s["cd"], (case_value(data[n], "l0") or 0.0) / abs(s["vy"][0]))
-        return max(c for c, p in zip(w["cs"], w["penetration"]) if p <= SLAM * D)
+        w = windowed(s, s["cd"], contact_window(data[n], s))
+        return w["cs"][slam_peak(w)]
 
     by_e = [(case_value(data[n], "youngs_modulus"), peak(n, s), n) for n, s in entry.items()]
     by_e = sorted((e, c, n) for e, c, n in by_e if e is not None)
