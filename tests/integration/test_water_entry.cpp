@@ -31,9 +31,13 @@ Result run(const std::string& name, const std::string& structure) {
 // Momentum theory: (m + m_a(s)) V = m V0, with the added mass of a half-width c, m_a = rho pi c^2 /
 // 2, c^2 = 4 R s (Wagner, an upper bound of the wetted width) or 2 R s - s^2 (von Karman, a lower
 // one).
-double momentum_speed(double m, double s, bool wagner) {
+double added_mass(double s, bool wagner) {
   const double c2 = wagner ? 4.0 * kR * s : 2.0 * kR * s - s * s;
-  return m * kV0 / (m + kRho * std::numbers::pi / 2.0 * c2);
+  return kRho * std::numbers::pi / 2.0 * c2;
+}
+
+double momentum_speed(double m, double s, bool wagner) {
+  return m * kV0 / (m + added_mass(s, wagner));
 }
 
 void expect_between_momentum_bounds(const Columns& s, double mass) {
@@ -95,10 +99,9 @@ TEST(WaterEntryRigid, ForcedEntryImpulseIsTheAddedMassMomentum) {
       unloaded += fy[i] <= 0.0;
     }
   }
-  const double s = 0.1 * 2 * kR, m_wagner = kRho * std::numbers::pi / 2.0 * 4.0 * kR * s;
-  const double m_karman = kRho * std::numbers::pi / 2.0 * (2.0 * kR * s - s * s);
-  EXPECT_GT(impulse, m_karman * kV0);
-  EXPECT_LT(impulse, 1.25 * m_wagner * kV0);
+  const double s = 0.1 * 2 * kR;
+  EXPECT_GT(impulse, added_mass(s, false) * kV0);
+  EXPECT_LT(impulse, 1.25 * added_mass(s, true) * kV0);
   EXPECT_GT(after, 10);
   EXPECT_EQ(unloaded, 0);
 }
