@@ -2,7 +2,9 @@
 // The pressure Poisson equation's linear solve: a symmetric positive definite matrix in
 // compressed rows (column indices sorted in each row), preconditioned conjugate gradients with
 // incomplete Cholesky IC(0) or Jacobi, warm-started from the previous pressure.
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -14,10 +16,12 @@ class Amg;
 
 namespace mpsfem::mps {
 
+// Coefficients in single precision: the products that dominate the solve are bound by memory
+// traffic, and kernel weights need no more than 7 digits. Vectors and sums stay in double.
 struct CsrMatrix {
   std::vector<std::int64_t> row{0};
   std::vector<std::int32_t> col;
-  std::vector<double> val;
+  std::vector<float> val;
   std::size_t rows() const { return row.size() - 1; }
   void clear() {
     row.assign(1, 0);
@@ -25,6 +29,14 @@ struct CsrMatrix {
     val.clear();
   }
 };
+
+// A diagonal entry rounded up to single precision, so that a row assembled as a weakly
+// diagonally dominant one (a_ii >= sum |a_ij| over the stored off-diagonals) stays so, and the
+// matrix symmetric positive definite.
+inline float dominant_diagonal(double d) {
+  const float f = static_cast<float>(d);
+  return f < d ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+}
 
 struct SolveStats {
   int iterations = 0;

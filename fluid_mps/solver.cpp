@@ -246,20 +246,20 @@ void Solver::assemble_ppe(double dt) {
     for_each_within(ps_, neighbors_, i, model_.re_lap,
                     [&](std::int32_t j, const Vec&, double, double w) {
                       if (ps_.kind[j] == Kind::Ghost) return;
-                      const double a = lap_coef * w;
-                      diag += a;
+                      const float a = static_cast<float>(lap_coef * w);
+                      diag += a;  // the sum of the stored coefficients: row sums stay exact
                       if (row_of_[j] >= 0) {
                         ppe_.col[k] = row_of_[j];
                         ppe_.val[k++] = -a;
                       }
                     });
     ppe_.col[k] = row;
-    ppe_.val[k] = diag;
+    ppe_.val[k] = dominant_diagonal(diag);
     // Sort the row by column (insertion sort: rows are short and nearly sorted).
     const std::int64_t begin = ppe_.row[row], end = ppe_.row[row + 1];
     for (std::int64_t a = begin + 1; a < end; ++a) {
       const std::int32_t c = ppe_.col[a];
-      const double v = ppe_.val[a];
+      const float v = ppe_.val[a];
       std::int64_t b = a;
       for (; b > begin && ppe_.col[b - 1] > c; --b) {
         ppe_.col[b] = ppe_.col[b - 1];

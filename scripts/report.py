@@ -342,6 +342,19 @@ def main(argv):
             ax.plot(s["t"], [1e3 * v for v in s["d_horizontal"]], "--", label=n + " horizontal")
         finish(fig, ax, os.path.join(to, "diameters.png"), "t (s)", "change of diameter (mm)")
         lines += ["## Shell diameters", "", "![diameters](diameters.png)", ""]
+        # The paper's Fig. 12 figure is the radial displacement of points of the shell (6.4 mm at
+        # 90 and 270 degrees, 14 ms after impact, for E = 0.1 GPa), not a change of diameter.
+        lines += ["| run | E (GPa) | largest radial displacement (mm) | after impact (ms) | "
+                  "largest vertical-diameter change (mm) | reverse, taller than wide (mm) |",
+                  "|---|---|---|---|---|---|"]
+        for n, s in rings.items():
+            k = max(range(len(s["t"])), key=lambda i: s["max_radial_dev"][i])
+            impact = contact_window(data[n], s)
+            e = case_value(data[n], "youngs_modulus")
+            lines.append(f"| {n} | {e / 1e9:g} | {1e3 * s['max_radial_dev'][k]:.1f} | "
+                         f"{1e3 * (s['t'][k] - impact):.1f} | {1e3 * min(s['d_vertical']):.1f} | "
+                         f"{1e3 * max(0.0, max(s['d_vertical'])):.1f} |")
+        lines += ["| the paper (Fig. 12b) | 0.1 | 6.4 | 14 | | 0.8 |", ""]
 
     # Peak force coefficient against Young's modulus (Fig. 13) and peak diameter change against
     # impact velocity (Fig. 15), for the runs whose cases say so.
@@ -361,6 +374,29 @@ def main(argv):
         finish(fig, ax, os.path.join(to, "peak_force_vs_modulus.png"), "E (GPa)", "peak Cs (windowed over l0 / V0)")
         lines += ["## Peak force coefficient against Young's modulus", "",
                   "![peak force](peak_force_vs_modulus.png)", ""]
+        # Largest radial displacement and its time after impact against E, with the paper's
+        # E = 0.1 GPa point; for a slam short against the ring's n = 2 period both go like E^-1/2.
+        same_v0 = [(e, n) for e, _, n in by_e if abs(abs(entry[n]["vy"][0]) - V0_H05) < 1e-3]
+        if len(same_v0) > 1:
+            fig, axes = plt.subplots(1, 2, figsize=(9, 4))
+            es = [e / 1e9 for e, _ in same_v0]
+            ks = [max(range(len(entry[n]["t"])), key=lambda i: entry[n]["max_radial_dev"][i]) for _, n in same_v0]
+            radial = [1e3 * entry[n]["max_radial_dev"][k] for (_, n), k in zip(same_v0, ks)]
+            when = [1e3 * (entry[n]["t"][k] - contact_window(data[n], entry[n])) for (_, n), k in zip(same_v0, ks)]
+            for a, ys, paper, label in ((axes[0], radial, 6.4, "largest radial displacement (mm)"),
+                                        (axes[1], when, 14.0, "its time after impact (ms)")):
+                a.loglog(es, ys, "o-", label="this code")
+                a.loglog(es, [ys[0] * (es[0] / e) ** 0.5 for e in es], "k:", label="E^-1/2")
+                a.plot([0.1], [paper], "rs", label="the paper, E = 0.1 GPa")
+                a.set_xlabel("E (GPa)")
+                a.set_ylabel(label)
+                a.grid(True, which="both", alpha=0.3)
+                a.legend(fontsize=8)
+            fig.tight_layout()
+            fig.savefig(os.path.join(to, "radial_vs_modulus.png"), dpi=80)
+            plt.close(fig)
+            lines += ["## Largest radial displacement against Young's modulus", "",
+                      "![radial displacement](radial_vs_modulus.png)", ""]
     speeds = []
     for n, s in rings.items():
         v0 = abs(s["vy"][0])

@@ -1,6 +1,7 @@
 // Case files: bad input stops with one line naming file, line and field.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -27,12 +28,14 @@ std::string error_of(const std::string& text) {
                            ::testing::UnitTest::GetInstance()->current_test_info()->name() +
                            ".case";
   std::ofstream(path) << text;
+  std::string error;
   try {
     mpsfem::load_case(path);
   } catch (const mpsfem::UserError& e) {
-    return e.what();
+    error = e.what();
   }
-  return "";
+  std::filesystem::remove(path);
+  return error;
 }
 
 std::string replace(std::string s, const std::string& from, const std::string& to) {

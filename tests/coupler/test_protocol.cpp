@@ -70,6 +70,11 @@ class CouplerUnderTest : public ::testing::Test {
     for (int i = 0; i < 500 && !std::filesystem::exists(dir_ + "/c.sock"); ++i)
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
+  void TearDown() override {
+    coupler_.reset();
+    std::error_code ignored;
+    if (!HasFailure()) std::filesystem::remove_all(dir_, ignored);
+  }
   wire::Envelope hello(wire::Role role, unsigned version = transport::kProtocolVersion) {
     wire::Envelope e;
     e.set_protocol_version(version);

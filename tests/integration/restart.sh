@@ -22,3 +22,4 @@ for name in water_entry_rigid_half_buoyant_coarse water_entry_elastic_e1_frame_c
   [ "$a" = "$b" ] || { echo "FAIL: $name: final states differ"; echo "$a"; echo "$b"; exit 1; }
   echo "PASS: $name: identical final state after restart from step 20"
 done
+rm -rf "$work"

@@ -22,3 +22,4 @@ cat "$out/run.txt"
 grep -q "structure_rigid failed first" "$out/run.txt" || { echo "FAIL: run script did not name structure_rigid"; exit 1; }
 [ "$took_ms" -lt 5000 ] || { echo "FAIL: took $took_ms ms"; exit 1; }
 echo "PASS: scripts/run reported structure_rigid after $took_ms ms"
+rm -rf "$out"

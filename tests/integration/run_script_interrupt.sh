@@ -35,3 +35,4 @@ step=$(ls "$out" | sed -n 's/^checkpoint_coupler_\([0-9]*\)\.h5$/\1/p')
 [ -n "$step" ] && [ -f "$out/checkpoint_fluid_$step.h5" ] && [ -f "$out/checkpoint_structure_$step.h5" ] ||
   { ls "$out"; echo "FAIL: no consistent final restart files"; exit 1; }
 echo "PASS: stopped in $took_ms ms with $rows coupler rows, outputs readable, restart files at step $((10#$step))"
+rm -rf "$out"

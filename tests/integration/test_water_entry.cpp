@@ -18,6 +18,7 @@ constexpr double kRho = 1000.0, kR = 0.055, kV0 = 2.955;
 
 struct Result {
   Columns structure, coupler;
+  mpsfem::testing::CoupledRun run;  // its output is removed at the end of a passing test
 };
 
 Result run(const std::string& name, const std::string& structure) {
@@ -25,7 +26,8 @@ Result run(const std::string& name, const std::string& structure) {
   EXPECT_EQ(r.coupler->wait(300), 0) << r.coupler->log();
   EXPECT_EQ(r.fluid->wait(10), 0) << r.fluid->log();
   EXPECT_EQ(r.structure->wait(10), 0) << r.structure->log();
-  return {read_csv(r.out + "/structure_series.csv"), read_csv(r.out + "/coupler_series.csv")};
+  Columns s = read_csv(r.out + "/structure_series.csv"), c = read_csv(r.out + "/coupler_series.csv");
+  return {std::move(s), std::move(c), std::move(r)};
 }
 
 // Momentum theory: (m + m_a(s)) V = m V0, with the added mass of a half-width c, m_a = rho pi c^2 /

@@ -5,14 +5,32 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "tests/support/process.hpp"
 
 namespace mpsfem::testing {
 
+// The output folder is removed when the run goes out of scope in a test that has not failed
+// (a failed test keeps it, for its logs).
 struct CoupledRun {
   std::string out;
   std::unique_ptr<Process> coupler, fluid, structure;
+
+  CoupledRun() = default;
+  CoupledRun(CoupledRun&& o) noexcept
+      : out(std::exchange(o.out, {})),
+        coupler(std::move(o.coupler)),
+        fluid(std::move(o.fluid)),
+        structure(std::move(o.structure)) {}
+  CoupledRun& operator=(CoupledRun&&) = delete;
+  ~CoupledRun() {
+    coupler.reset();
+    fluid.reset();
+    structure.reset();
+    std::error_code ignored;
+    if (!out.empty() && !::testing::Test::HasFailure()) std::filesystem::remove_all(out, ignored);
+  }
 };
 
 inline CoupledRun launch(const std::string& case_file, const std::string& fluid,

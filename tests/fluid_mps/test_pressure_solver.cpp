@@ -1,0 +1,114 @@
+// The PPE's linear solve on the matrix it is built for: the Laplacian of Eq. 6 (4.01 l0 radius,
+// kernel of Eq. 3) on a square lattice, with p = 0 outside (the free surface's Dirichlet rows).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "fluid_mps/pressure_solver.hpp"
+
+namespace mpsfem::mps {
+namespace {
+
+// side x side lattice, spacing 1: -a_ij = w(r_ij), a_ii = sum of w over all neighbours, inside
+// or not (the missing ones are the Dirichlet part).
+CsrMatrix mps_laplacian(int side) {
+  const double re = 4.01;
+  const int reach = static_cast<int>(re);
+  CsrMatrix a;
+  for (int y = 0; y < side; ++y)
+    for (int x = 0; x < side; ++x) {
+      double diag = 0.0;
+      const int row = y * side + x;
+      for (int dy = -reach; dy <= reach; ++dy)
+        for (int dx = -reach; dx <= reach; ++dx) {
+          const double r = std::hypot(dx, dy);
+          if (r == 0.0 || r >= re) continue;
+          const float w = static_cast<float>(re / r - 1.0);
+          diag += w;
+          const int nx = x + dx, ny = y + dy;
+          if (nx < 0 || ny < 0 || nx >= side || ny >= side) continue;
+          a.col.push_back(ny * side + nx);
+          a.val.push_back(-w);
+        }
+      a.col.push_back(row);
+      a.val.push_back(dominant_diagonal(diag));
+      // Sort the row by column.
+      const std::int64_t begin = a.row.back(), end = static_cast<std::int64_t>(a.col.size());
+      for (std::int64_t i = begin + 1; i < end; ++i)
+        for (std::int64_t j = i; j > begin && a.col[j - 1] > a.col[j]; --j) {
+          std::swap(a.col[j - 1], a.col[j]);
+          std::swap(a.val[j - 1], a.val[j]);
+        }
+      a.row.push_back(end);
+    }
+  return a;
+}
+
+std::vector<double> times(const CsrMatrix& a, const std::vector<double>& x) {
+  std::vector<double> y(a.rows(), 0.0);
+  for (std::size_t i = 0; i < a.rows(); ++i)
+    for (std::int64_t k = a.row[i]; k < a.row[i + 1]; ++k) y[i] += a.val[k] * x[a.col[k]];
+  return y;
+}
+
+// A smooth pressure-like field with a linear part, zero outside the lattice.
+std::vector<double> field(int side) {
+  std::vector<double> p(static_cast<std::size_t>(side) * side);
+  for (int y = 0; y < side; ++y)
+    for (int x = 0; x < side; ++x)
+      p[y * side + x] = std::sin(M_PI * (x + 1) / (side + 1)) * (side - y) + 0.1 * x;
+  return p;
+}
+
+SolveStats solve(int side, config::Fluid::Preconditioner kind, double* error) {
+  const CsrMatrix a = mps_laplacian(side);
+  const std::vector<double> exact = field(side), b = times(a, exact);
+  std::vector<double> x(exact.size(), 0.0);
+  PressureSolver solver(kind);
+  const SolveStats stats = solver.solve(a, b, x, 1e-10, 5000);
+  double e = 0.0, m = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    e = std::max(e, std::fabs(x[i] - exact[i]));
+    m = std::max(m, std::fabs(exact[i]));
+  }
+  *error = e / m;
+  return stats;
+}
+
+TEST(DominantDiagonal, RoundsUpByLessThanOneUlp) {
+  for (double d : {1.0 / 3.0, M_PI * 1e5, 2.0, 7.1e-3, 123456.789}) {
+    const float f = dominant_diagonal(d);
+    EXPECT_GE(static_cast<double>(f), d);
+    EXPECT_LT(static_cast<double>(std::nextafter(f, -std::numeric_limits<float>::infinity())), d);
+  }
+}
+
+// Each preconditioner's conjugate gradients recover the field whose product gave the source,
+// to 1e-6 of its size (residual 1e-10, condition number ~1e3 on 40 x 40).
+TEST(PressureSolver, EveryPreconditionerRecoversTheExactPressure) {
+  for (auto kind : {config::Fluid::JACOBI, config::Fluid::INCOMPLETE_CHOLESKY,
+                    config::Fluid::ALGEBRAIC_MULTIGRID}) {
+    double error = 0.0;
+    const SolveStats s = solve(40, kind, &error);
+    EXPECT_TRUE(s.converged) << config::Fluid::Preconditioner_Name(kind);
+    EXPECT_LT(s.residual, 1e-10);
+    EXPECT_LT(error, 1e-6) << config::Fluid::Preconditioner_Name(kind);
+  }
+}
+
+// Multigrid's defining property: the iteration count does not grow with the resolution, while
+// incomplete Cholesky's grows like the lattice side (here 4x the side: about 2x, at least 1.5x).
+TEST(PressureSolver, MultigridIterationsDoNotGrowWithTheResolution) {
+  double error = 0.0;
+  const int amg_coarse = solve(40, config::Fluid::ALGEBRAIC_MULTIGRID, &error).iterations;
+  const int amg_fine = solve(160, config::Fluid::ALGEBRAIC_MULTIGRID, &error).iterations;
+  EXPECT_LT(error, 1e-5);
+  const int ic_coarse = solve(40, config::Fluid::INCOMPLETE_CHOLESKY, &error).iterations;
+  const int ic_fine = solve(160, config::Fluid::INCOMPLETE_CHOLESKY, &error).iterations;
+  EXPECT_LE(amg_fine, amg_coarse * 5 / 4 + 1) << amg_coarse << " -> " << amg_fine;
+  EXPECT_GE(ic_fine * 2, ic_coarse * 3) << ic_coarse << " -> " << ic_fine;
+}
+
+}  // namespace
+}  // namespace mpsfem::mps
