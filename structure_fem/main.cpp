@@ -26,7 +26,9 @@ using Eigen::VectorXd;
 class Recorder {
  public:
   Recorder(const config::Case& cfg, const fem::Model& model, const std::string& dir)
-      : mesh_(model.mesh()), entry_(cfg) {
+      : model_(model), mesh_(model.mesh()), entry_(cfg) {
+    surface_.resize(2 * mesh_.interface.size());
+    surface_velocity_.resize(surface_.size());
     std::vector<std::string> cols = {"t", "x", "y", "vx", "vy", "fx", "fy"};
     ring_ = mesh_.diameter_nodes[0] >= 0;
     if (ring_) cols.insert(cols.end(), {"d_vertical", "d_horizontal", "max_radial_dev"});
@@ -73,8 +75,12 @@ class Recorder {
         const double r = std::hypot(pos(n, 0) - cx, pos(n, 1) - cy);
         const double r0 = std::hypot(mesh_.x[n] - cx0, mesh_.y[n] - cy0);
         dev = std::max(dev, std::fabs(r - r0));
-        lowest = std::min(lowest, pos(n, 1));
       }
+      // The lowest point of the wetted face (a frame's lies t/2 outside its node).
+      model_.interface_motion(u, v, surface_, surface_velocity_);
+      for (std::size_t p = 0; p < mesh_.interface.size(); ++p)
+        lowest = std::min(lowest, mesh_.y[mesh_.interface[p]] + mesh_.interface_offsets[2 * p + 1] +
+                                      surface_[2 * p + 1]);
       row_[k++] = dev;
       if (entry_.active()) {
         row_[k++] = entry_.penetration(lowest);
@@ -94,11 +100,12 @@ class Recorder {
   }
 
  private:
+  const fem::Model& model_;
   const fem::Mesh& mesh_;
   WaterEntry entry_;
   bool ring_ = false;
   std::unique_ptr<TimeSeries> series_;
-  std::vector<double> row_, weight_;
+  std::vector<double> row_, weight_, surface_, surface_velocity_;
   double total_ = 0.0;
 };
 

@@ -120,4 +120,29 @@ TEST(WaterEntryElastic, ShellCompressesVerticallyAndWidensHorizontally) {
   EXPECT_GT(r.coupler.at("subcycles").front(), 1.0);
 }
 
+// The rigid limit: a steel shell (E = 200 GPa) of the rigid cylinder's mass, through
+// structure_fem, penetrates like structure_rigid's cylinder to 2% from 20 ms on (at most 1.5%,
+// 0.7 mm, measured), and stays round (0.2 mm, against 16 mm at E = 1 GPa).
+TEST(WaterEntryElastic, SteelShellEntersLikeTheRigidCylinder) {
+  const Result shell = run("water_entry_elastic_e200_frame_coarse", "structure_fem");
+  const Result rigid = run("water_entry_rigid_half_buoyant_coarse", "structure_rigid");
+  const auto& ts = shell.structure.at("t");
+  const auto& tr = rigid.structure.at("t");
+  const auto& ps = shell.structure.at("penetration");
+  const auto& pr = rigid.structure.at("penetration");
+  int checked = 0;
+  for (std::size_t i = 0, j = 1; i < ts.size(); ++i) {
+    if (ts[i] < 0.02) continue;
+    while (j + 1 < tr.size() && tr[j] < ts[i]) ++j;
+    if (tr[j] < ts[i]) break;
+    const double w = (ts[i] - tr[j - 1]) / (tr[j] - tr[j - 1]);
+    const double rigid_depth = (1 - w) * pr[j - 1] + w * pr[j];
+    EXPECT_NEAR(ps[i], rigid_depth, 0.02 * rigid_depth) << "t = " << ts[i];
+    ++checked;
+  }
+  EXPECT_GT(checked, 100);
+  const auto& dv = shell.structure.at("d_vertical");
+  EXPECT_LT(-*std::min_element(dv.begin(), dv.end()), 0.0005);
+}
+
 }  // namespace
