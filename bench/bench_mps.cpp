@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "common/case_loader.hpp"
+#include "common/clock.hpp"
 #include "fluid_mps/solver.hpp"
 
 using namespace mpsfem;
@@ -53,9 +54,9 @@ int main(int argc, char** argv) {
       mps::StepTimes sum;
       double iterations = 0.0, wall = 0.0;
       for (int s = 0; s < measured; ++s) {
-        const double start = omp_get_wtime();
+        const double start = mpsfem::wall_seconds();
         solver.step(solver.stable_dt());
-        wall += omp_get_wtime() - start;
+        wall += mpsfem::wall_seconds() - start;
         const mps::StepTimes& t = solver.times();
         sum.neighbors += t.neighbors;
         sum.assembly += t.assembly;

@@ -46,6 +46,7 @@ int coupler_main(int argc, char** argv) {
       css.restore(r);
       css.run(static_cast<unsigned long>(r.scalar("step")), r.scalar("time"));
     }
+    std::fprintf(stderr, "coupler: profile: %s\n", css.profile().c_str());
     session.close();
   } catch (const std::exception& e) {
     session.shutdown(e.what(), true);

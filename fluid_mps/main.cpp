@@ -9,6 +9,7 @@
 #include "common/case_loader.hpp"
 #include "common/checkpoint.hpp"
 #include "common/cli.hpp"
+#include "common/clock.hpp"
 #include "common/error.hpp"
 #include "common/interrupt.hpp"
 #include "common/step_size.hpp"
@@ -22,7 +23,7 @@ using namespace mpsfem;
 class Progress {
  public:
   void report(const mps::Solver& s, double dt, double end_time) {
-    const double wall = omp_get_wtime();
+    const double wall = wall_seconds();
     if (wall - last_ < 2.0) return;
     last_ = wall;
     std::fprintf(stderr, "fluid_mps: t = %.5f / %.3f s, step %lu, dt = %.3g s, PPE %d iterations\n",
@@ -30,7 +31,7 @@ class Progress {
   }
 
  private:
-  double last_ = omp_get_wtime();
+  double last_ = wall_seconds();
 };
 
 int fluid_main(int argc, char** argv) {
@@ -82,6 +83,9 @@ int fluid_main(int argc, char** argv) {
       if (!cl.restart_dir.empty()) participant->resume(solver.steps(), solver.time());
     }
     output.snapshot(solver);
+    const double start = wall_seconds();
+    mps::StepTimes spent;  // summed over the steps, for the closing profile
+    double output_seconds = 0.0;
     while (true) {
       double dt;
       if (participant) {
@@ -105,6 +109,7 @@ int fluid_main(int argc, char** argv) {
       stepping = true;
       solver.step(dt);
       stepping = false;
+      spent += solver.times();
       if (participant) {
         solver.interface_pressure(pressure);
         const auto f = solver.body_force();
@@ -112,12 +117,21 @@ int fluid_main(int argc, char** argv) {
         participant->advance(dt);
         if (checkpoint) save();
       }
+      const double output_start = wall_seconds();
       if (solver.steps() % series_every == 0) output.record(solver, dt);
       if (solver.steps() % snapshot_every == 0) output.snapshot(solver);
+      output_seconds += wall_seconds() - output_start;
       progress.report(solver, dt, cfg.end_time());
     }
     if (solver.steps() % snapshot_every != 0) output.snapshot(solver);
     if (participant) participant->finalize();
+    std::fprintf(stderr,
+                 "fluid_mps: profile: %.1f s wall over %lu steps: neighbours %.1f, PPE assembly "
+                 "%.1f, PPE solve %.1f, rest of the step %.1f, output %.1f, waiting for the "
+                 "coupler %.1f s\n",
+                 wall_seconds() - start, solver.steps(), spent.neighbors, spent.assembly,
+                 spent.solve, spent.rest, output_seconds,
+                 participant ? participant->waiting_seconds() : 0.0);
   } catch (const std::exception& e) {
     if (participant) participant->fail(e.what());
     if (stepping) solver.restore_last_good();

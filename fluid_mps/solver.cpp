@@ -7,6 +7,7 @@
 #include <limits>
 #include <sstream>
 
+#include "common/clock.hpp"
 #include "common/error.hpp"
 #include "common/kernel.hpp"
 #include "fluid_mps/operators.hpp"
@@ -14,10 +15,6 @@
 namespace mpsfem::mps {
 
 namespace {
-
-double now() {
-  return omp_get_wtime();
-}
 
 bool is_boundary(Kind k) {
   return k != Kind::Fluid;
@@ -499,7 +496,7 @@ void Solver::drain() {
 }
 
 void Solver::step(double dt) {
-  double t0 = now();
+  double t0 = wall_seconds();
   if (steps_ % cfg_.fluid().reorder_every() == 0) drain();
   const std::size_t n = ps_.size();
   backup_.resize((2 * kDim + 1) * n);
@@ -511,23 +508,23 @@ void Solver::step(double dt) {
   backup_time_ = time_;
   explicit_step(dt);
   if (steps_ % cfg_.fluid().reorder_every() == 0) reorder_fluid();
-  double t1 = now();
+  double t1 = wall_seconds();
   neighbors_.build(ps_);
   neighbors_built_ = true;
-  double t2 = now();
+  double t2 = wall_seconds();
   collide(dt);
   number_density_and_surface();
-  double t3 = now();
+  double t3 = wall_seconds();
   assemble_ppe(dt);
-  double t4 = now();
+  double t4 = wall_seconds();
   solve_ppe();
-  double t5 = now();
+  double t5 = wall_seconds();
   ghost_pressure();
   correct(dt);
   time_ += dt;
   ++steps_;
   check_health();
-  double t6 = now();
+  double t6 = wall_seconds();
   times_ = {t2 - t1, t4 - t3, t5 - t4, (t1 - t0) + (t3 - t2) + (t6 - t5)};
 }
 

@@ -16,6 +16,13 @@ namespace mpsfem::mps {
 
 struct StepTimes {  // wall seconds of the last step, by phase
   double neighbors = 0, assembly = 0, solve = 0, rest = 0;
+  StepTimes& operator+=(const StepTimes& o) {
+    neighbors += o.neighbors;
+    assembly += o.assembly;
+    solve += o.solve;
+    rest += o.rest;
+    return *this;
+  }
 };
 
 class Solver {

@@ -8,6 +8,7 @@
 #include "common/case_loader.hpp"
 #include "common/checkpoint.hpp"
 #include "common/cli.hpp"
+#include "common/clock.hpp"
 #include "common/error.hpp"
 #include "common/snapshots.hpp"
 #include "common/step_size.hpp"
@@ -287,6 +288,9 @@ int fem_main(int argc, char** argv) {
         w.put("time", participant.time());
       });
     };
+    const double start = wall_seconds();
+    double solve_seconds = 0.0, output_seconds = 0.0;
+    unsigned long steps = 0, substeps = 0;
     for (unsigned long step = 1;; ++step) {
       const adapter::Decision d = participant.negotiate(model.stable_dt());
       if (d.stop) {
@@ -297,6 +301,7 @@ int fem_main(int argc, char** argv) {
       model.interface_motion(u, newmark.velocity(), displacement, velocity);
       participant.write_state(displacement, velocity);
       const wire::InterfaceLoad& l = participant.read_load();
+      const double solve_start = wall_seconds();
       load = model.gravity_load();
       fluid.setZero();
       if (l.pressure_size() == static_cast<int>(m))
@@ -305,15 +310,25 @@ int fem_main(int argc, char** argv) {
         model.add_point_forces(std::span(l.nodal_force().data(), 2 * m), u, fluid);
       load += fluid;
       for (unsigned s = 0; s < d.subcycles; ++s) newmark.step(d.dt / d.subcycles, load);
+      solve_seconds += wall_seconds() - solve_start;
+      ++steps;
+      substeps += d.subcycles;
       participant.advance(d.dt);
       if (d.checkpoint) save();
+      const double output_start = wall_seconds();
       const auto [fx, fy] = resultant(fluid);
       if (step % series_every == 0)
         recorder.record(participant.time(), newmark.displacement(), newmark.velocity(), fx, fy);
       if (step % every == 0)
         snapshots.write(participant.time(), newmark.displacement(), newmark.velocity());
+      output_seconds += wall_seconds() - output_start;
     }
     participant.finalize();
+    std::fprintf(stderr,
+                 "structure_fem: profile: %.1f s wall over %lu steps (%lu Newmark steps): loads "
+                 "and solve %.2f, output %.2f, waiting for the coupler %.1f s\n",
+                 wall_seconds() - start, steps, substeps, solve_seconds, output_seconds,
+                 participant.waiting_seconds());
   } catch (const std::exception& e) {
     participant.fail(e.what());
     throw;

@@ -8,6 +8,7 @@
 #include "common/case_loader.hpp"
 #include "common/checkpoint.hpp"
 #include "common/cli.hpp"
+#include "common/clock.hpp"
 #include "common/error.hpp"
 #include "common/time_series.hpp"
 #include "common/water_entry.hpp"
@@ -68,6 +69,8 @@ int rigid_main(int argc, char** argv) {
         w.put("time", participant.time());
       });
     };
+    const double start = wall_seconds();
+    unsigned long steps = 0;
     for (unsigned long step = 0;; ++step) {
       // Newmark is unconditionally stable for a rigid body: no limit of our own.
       const adapter::Decision d = participant.negotiate(std::numeric_limits<double>::infinity());
@@ -80,11 +83,17 @@ int rigid_main(int argc, char** argv) {
       load = body.resultant(participant.read_load());
       for (unsigned s = 0; s < d.subcycles; ++s) body.step(d.dt / d.subcycles, load);
       participant.advance(d.dt);
+      ++steps;
       if (d.checkpoint) save();
       if ((step + 1) % cfg.structure().series_every() == 0)
         record(series, participant.time(), body, load, measures);
     }
     participant.finalize();
+    const double wall = wall_seconds() - start, waiting = participant.waiting_seconds();
+    std::fprintf(stderr,
+                 "structure_rigid: profile: %.1f s wall over %lu steps: own work %.2f s, waiting "
+                 "for the coupler %.1f s\n",
+                 wall, steps, wall - waiting, waiting);
   } catch (const std::exception& e) {
     participant.fail(e.what());
     throw;

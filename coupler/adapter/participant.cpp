@@ -44,7 +44,8 @@ void Participant::send(wire::Envelope& env) {
 }
 
 wire::Envelope& Participant::receive(wire::Envelope::BodyCase kind, double timeout) {
-  Clock::time_point last = Clock::now();
+  const Clock::time_point start = Clock::now();
+  Clock::time_point last = start;
   while (true) {
     // A signal does not end a coupled participant here: the coupler, signalled too, ends the run
     // at the next step boundary with restart files; if it is gone, the silence timeout below does.
@@ -70,6 +71,7 @@ wire::Envelope& Participant::receive(wire::Envelope::BodyCase kind, double timeo
     if (in_.body_case() != kind)
       throw UserError(std::string("the coupler sent ") + transport::kind_name(in_.body_case()) +
                       " where the protocol expects " + transport::kind_name(kind));
+    waiting_ += std::chrono::duration<double>(Clock::now() - start).count();
     return in_;
   }
 }
@@ -94,6 +96,7 @@ void Participant::initialize(const InterfaceMesh& mesh) {
   send(out_);
   heartbeat_ = std::thread(&Participant::heartbeat_loop, this);
   welcome_ = receive(wire::Envelope::kWelcome, timing_.connect_timeout).welcome();
+  waiting_ = 0.0;  // the start-up wait is not the run's
 }
 
 Decision Participant::negotiate(double dt_max) {

@@ -72,6 +72,9 @@ class Participant {
 
   double time() const { return time_; }
   unsigned long step() const { return step_; }
+  // Wall seconds spent blocked on the coupler since initialize(): the other solver's work, the
+  // mapping and the messages, as this solver sees them.
+  double waiting_seconds() const { return waiting_; }
 
  private:
   void send(wire::Envelope& env);
@@ -93,6 +96,7 @@ class Participant {
   int dimension_ = 2;
   double time_ = 0.0;
   unsigned long step_ = 0;
+  double waiting_ = 0.0;
   bool finalized_ = false;
 };
 

@@ -1,22 +1,17 @@
 #include "coupler/scheme/css.hpp"
 
-#include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "common/checkpoint.hpp"
+#include "common/clock.hpp"
 #include "common/interrupt.hpp"
 #include "coupler/scheme/time_step.hpp"
 
 namespace mpsfem::scheme {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double wall_seconds() {
-  return std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
-}
 
 void check_interface(const wire::Interface& iface, wire::Role role) {
   const std::size_t dim = iface.dimension();
@@ -96,11 +91,13 @@ void Css::exchange_state() {
   out.mutable_displacement()->Resize(n_particles * dim_, 0.0);
   out.mutable_velocity()->Resize(n_particles * dim_, 0.0);
   structure_displacement_.assign(s.displacement().begin(), s.displacement().end());
+  const double map_start = wall_seconds();
   kfbi_->nodes_to_particles(
       std::span(s.displacement().data(), s.displacement_size()), dim_,
       std::span(out.mutable_displacement()->mutable_data(), n_particles * dim_));
   kfbi_->nodes_to_particles(std::span(s.velocity().data(), s.velocity_size()), dim_,
                             std::span(out.mutable_velocity()->mutable_data(), n_particles * dim_));
+  mapping_seconds_ += wall_seconds() - map_start;
   session_.send(wire::FLUID, to_fluid_);
 }
 
@@ -156,6 +153,7 @@ void Css::exchange_load(double time, double dt, unsigned subcycles, double step_
       pressure_force(structure, out.pressure().data(), dim_, f_structure);
   }
   const double map_seconds = wall_seconds() - map_start;
+  mapping_seconds_ += map_seconds;
   session_.send(wire::STRUCTURE, to_structure_);
 
   const double norm = std::hypot(f_fluid[0], f_fluid[1]);
@@ -185,7 +183,20 @@ void Css::restore(const CheckpointReader& r) {
   relaxed_ = r.get("relaxed_load");
 }
 
+std::string Css::profile() const {
+  const double wall = wall_seconds() - start_wall_;
+  const unsigned long steps = completed_ - first_step_;
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "%.1f s wall over %lu coupling steps; mapping (KFBI, both ways) %.3f s (%.1f us a "
+                "step), the rest waiting for the solvers and passing messages",
+                wall, steps, mapping_seconds_, steps ? 1e6 * mapping_seconds_ / steps : 0.0);
+  return line;
+}
+
 void Css::run(unsigned long first_step, double time) {
+  start_wall_ = wall_seconds();
+  first_step_ = first_step;
   completed_ = first_step;
   time_ = time;
   const double end_time = cfg_.end_time();

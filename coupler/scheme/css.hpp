@@ -29,6 +29,8 @@ class Css {
   // the state it carries beyond step and time (the relaxed load).
   void write_checkpoint() const;
   void restore(const CheckpointReader& r);
+  // One line for the log: wall time of run() so far and the mapping's share of it.
+  std::string profile() const;
 
  private:
   void exchange_state();
@@ -47,6 +49,8 @@ class Css {
   std::vector<double> structure_displacement_;  // of the structure's points, last state received
   std::vector<double> relaxed_;  // load passed on last: particle pressures, then the total force
   std::vector<double> row_;
+  double start_wall_ = 0.0, mapping_seconds_ = 0.0;
+  unsigned long first_step_ = 0;
 };
 
 }  // namespace mpsfem::scheme
