@@ -108,7 +108,8 @@ void Amg::build_coarse(Level& fine, Level& coarse) {
   std::vector<double>& row_max = row_max_;
   for (std::size_t i = 0; i < n; ++i)
     for (std::int64_t k = a.row[i]; k < a.row[i + 1]; ++k)
-      if (a.col[k] != static_cast<std::int32_t>(i)) row_max[i] = std::max(row_max[i], -static_cast<double>(a.val[k]));
+      if (a.col[k] != static_cast<std::int32_t>(i))
+        row_max[i] = std::max(row_max[i], -static_cast<double>(a.val[k]));
   // Pass 1: a free row whose strong neighbours are all free seeds an aggregate with them.
   fine.aggregate.assign(n, -1);
   std::int32_t count = 0;

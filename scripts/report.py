@@ -136,7 +136,10 @@ def water_entry_section(data, entry, to):
             solid = f["kind"] != 0
             ax.scatter(f["x"][solid], f["y"][solid], s=0.5, c="0.6")
             ax.set_xlim(-0.2, 0.2)
-            ax.set_ylim(0.15, 0.45)
+            # The water's surface and the body: a deep neutral-buoyant cylinder moves the window.
+            k = min(range(len(s["t"])), key=lambda i: abs(s["t"][i] - tf))
+            bottom = max(0.0, min(0.15, s["y"][k] - 0.1))
+            ax.set_ylim(bottom, bottom + 0.3)
             ax.set_aspect("equal")
             ax.set_title(f"paper t = {t:.3f} s (run {tf:.3f} s)", fontsize=7)
         fig.colorbar(sc, ax=axes, shrink=0.7, label="p (Pa), scale 0.5 rho V0^2")

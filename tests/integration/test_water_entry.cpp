@@ -26,7 +26,8 @@ Result run(const std::string& name, const std::string& structure) {
   EXPECT_EQ(r.coupler->wait(300), 0) << r.coupler->log();
   EXPECT_EQ(r.fluid->wait(10), 0) << r.fluid->log();
   EXPECT_EQ(r.structure->wait(10), 0) << r.structure->log();
-  Columns s = read_csv(r.out + "/structure_series.csv"), c = read_csv(r.out + "/coupler_series.csv");
+  Columns s = read_csv(r.out + "/structure_series.csv"),
+          c = read_csv(r.out + "/coupler_series.csv");
   return {std::move(s), std::move(c), std::move(r)};
 }
 
