@@ -84,16 +84,22 @@ def windowed(s, values, window):
     return out
 
 
+def impact_speed(s):
+    """The body's speed when its lowest point reaches the still water (V0 for the runs that
+    start at impact; the end of the fall for those that simulate it)."""
+    return abs(next((v for v, p in zip(s["vy"], s["penetration"]) if p >= 0.0), s["vy"][0]))
+
+
 def contact_window(run, s):
     """l0 / V0: the body's travel of one particle spacing, the finest time on which a particle
     contact can resolve a force."""
-    return (case_value(run, "l0") or 0.0) / abs(s["vy"][0])
+    return (case_value(run, "l0") or 0.0) / impact_speed(s)
 
 
 def cs_current_speed(s):
     """Cs normalized with the body's current speed V(t) rather than V0, so that a decelerating
     body compares with the constant-speed references."""
-    v0 = abs(s["vy"][0])
+    v0 = impact_speed(s)
     return [c * (v0 / v) ** 2 if abs(v) > 1e-3 else 0.0 for c, v in zip(s["cd"], s["vy"])]
 
 
@@ -119,7 +125,7 @@ def water_entry_section(data, entry, to):
         l0 = case_value(data[n], "l0")
         if not os.path.exists(fluid_h5) or l0 is None:
             continue
-        v0 = abs(s["vy"][0])
+        v0 = impact_speed(s)
         times = PAPER_TIMES["neutral" if "neutral" in n else "half"]
         times = [t for t in times if 0 <= run_time(t, v0, l0) <= s["t"][-1] + 1e-9]
         if not times:
