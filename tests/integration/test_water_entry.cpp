@@ -2,6 +2,7 @@
 // the test suite (l0 = 8 mm): fluid_mps with structure_rigid, and with structure_fem.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -31,28 +32,37 @@ Result run(const std::string& name, const std::string& structure) {
   return {std::move(s), std::move(c), std::move(f), std::move(r)};
 }
 
-// Momentum theory: (m + m_a(s)) V = m V0, with the added mass of a half-width c, m_a = rho pi c^2 /
-// 2, c^2 = 4 R s (Wagner, an upper bound of the wetted width) or 2 R s - s^2 (von Karman, a lower
-// one).
+// Momentum theory: (m + m_a(s)) V = m V0 + the impulse of weight and buoyancy, with the added mass
+// of a half-width c, m_a = rho pi c^2 / 2, c^2 = 4 R s (Wagner, an upper bound of the wetted
+// width) or 2 R s - s^2 (von Karman, a lower one).
 double added_mass(double s, bool wagner) {
   const double c2 = wagner ? 4.0 * kR * s : 2.0 * kR * s - s * s;
   return kRho * std::numbers::pi / 2.0 * c2;
 }
 
-double momentum_speed(double m, double s, bool wagner) {
-  return m * kV0 / (m + added_mass(s, wagner));
+// Area of the circle below the still water level at penetration s.
+double submerged_area(double s) {
+  s = std::clamp(s, 0.0, 2.0 * kR);
+  return kR * kR * std::acos((kR - s) / kR) - (kR - s) * std::sqrt(2.0 * kR * s - s * s);
 }
 
 void expect_between_momentum_bounds(const Columns& s, double mass) {
+  const auto& t = s.at("t");
   const auto& pen = s.at("penetration");
   const auto& vy = s.at("vy");
+  constexpr double kG = 9.81;
+  double momentum = mass * kV0;  // downward
   int checked = 0;
   for (std::size_t i = 0; i < pen.size(); ++i) {
+    if (i > 0)
+      momentum +=
+          (t[i] - t[i - 1]) *
+          (mass * kG - kRho * kG * 0.5 * (submerged_area(pen[i]) + submerged_area(pen[i - 1])));
     const double depth = pen[i] / (2 * kR);
     if (depth < 0.25 || depth > 0.5) continue;
     ++checked;
-    EXPECT_GT(-vy[i], momentum_speed(mass, pen[i], true)) << "s/D = " << depth;
-    EXPECT_LT(-vy[i], momentum_speed(mass, pen[i], false)) << "s/D = " << depth;
+    EXPECT_GT(-vy[i], momentum / (mass + added_mass(pen[i], true))) << "s/D = " << depth;
+    EXPECT_LT(-vy[i], momentum / (mass + added_mass(pen[i], false))) << "s/D = " << depth;
   }
   EXPECT_GT(checked, 5);
 }
