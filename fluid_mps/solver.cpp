@@ -1,7 +1,5 @@
 #include "fluid_mps/solver.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
