@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "tests/support/coupled_run.hpp"
 #include "tests/support/csv.hpp"
@@ -30,6 +31,15 @@ Result run(const std::string& name, const std::string& structure) {
   Columns s = read_csv(r.out + "/structure_series.csv"),
           c = read_csv(r.out + "/coupler_series.csv"), f = read_csv(r.out + "/fluid_series.csv");
   return {std::move(s), std::move(c), std::move(f), std::move(r)};
+}
+
+// y(t) at `when`, linear between the samples of a time series (clamped at its ends).
+double at_time(const std::vector<double>& t, const std::vector<double>& y, double when) {
+  const auto k = std::lower_bound(t.begin(), t.end(), when) - t.begin();
+  if (k == 0) return y.front();
+  if (k == static_cast<std::ptrdiff_t>(t.size())) return y.back();
+  const double w = (when - t[k - 1]) / (t[k] - t[k - 1]);
+  return (1.0 - w) * y[k - 1] + w * y[k];
 }
 
 // Momentum theory: (m + m_a(s)) V = m V0 + the impulse of weight and buoyancy, with the added mass
@@ -81,13 +91,11 @@ void expect_forces_balance(const Columns& c) {
 void expect_steady_load(const Result& r) {
   const auto& t = r.fluid.at("t");
   const auto& f = r.fluid.at("fy_cylinder");
-  const auto& ts = r.structure.at("t");
-  const auto& pen = r.structure.at("penetration");
   double sum = 0.0, change = 0.0;
   int count = 0, unloaded = 0;
-  for (std::size_t i = 1, j = 0; i < t.size(); ++i) {
-    while (j + 1 < ts.size() && ts[j] < t[i]) ++j;
-    const double depth = pen[j] / (2 * kR);
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    const double depth =
+        at_time(r.structure.at("t"), r.structure.at("penetration"), t[i]) / (2 * kR);
     if (depth < 0.2 || depth > 0.7) continue;
     sum += f[i];
     change += std::fabs(f[i] - f[i - 1]);
@@ -161,22 +169,18 @@ TEST(WaterEntryElastic, ShellCompressesVerticallyAndWidensHorizontally) {
 }
 
 // The rigid limit: a steel shell (E = 200 GPa) of the rigid cylinder's mass, through
-// structure_fem, penetrates like structure_rigid's cylinder to 2% from 20 ms on (at most 1.5%,
-// 0.7 mm, measured), and stays round (0.2 mm, against 16 mm at E = 1 GPa).
+// structure_fem, penetrates like structure_rigid's cylinder to 2% from 20 ms on (at most 0.5%,
+// 0.5 mm, measured), and stays round (0.1 mm, against 12 mm at E = 1 GPa).
 TEST(WaterEntryElastic, SteelShellEntersLikeTheRigidCylinder) {
   const Result shell = run("water_entry_elastic_e200_frame_coarse", "structure_fem");
   const Result rigid = run("water_entry_rigid_half_buoyant_coarse", "structure_rigid");
   const auto& ts = shell.structure.at("t");
-  const auto& tr = rigid.structure.at("t");
   const auto& ps = shell.structure.at("penetration");
-  const auto& pr = rigid.structure.at("penetration");
   int checked = 0;
-  for (std::size_t i = 0, j = 1; i < ts.size(); ++i) {
+  for (std::size_t i = 0; i < ts.size(); ++i) {
     if (ts[i] < 0.02) continue;
-    while (j + 1 < tr.size() && tr[j] < ts[i]) ++j;
-    if (tr[j] < ts[i]) break;
-    const double w = (ts[i] - tr[j - 1]) / (tr[j] - tr[j - 1]);
-    const double rigid_depth = (1 - w) * pr[j - 1] + w * pr[j];
+    const double rigid_depth =
+        at_time(rigid.structure.at("t"), rigid.structure.at("penetration"), ts[i]);
     EXPECT_NEAR(ps[i], rigid_depth, 0.02 * rigid_depth) << "t = " << ts[i];
     ++checked;
   }
