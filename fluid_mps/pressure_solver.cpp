@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "fluid_mps/amg.hpp"
@@ -28,17 +29,41 @@ double dot(const std::vector<double>& a, const std::vector<double>& b) {
   return s;
 }
 
-void multiply(const CsrMatrix& a, const std::vector<double>& x, std::vector<double>& y) {
-  const std::size_t n = a.rows();
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    double s = 0.0;
-    for (std::int64_t k = a.row[i]; k < a.row[i + 1]; ++k) s += a.val[k] * x[a.col[k]];
-    y[i] = s;
+}  // namespace
+
+// y = A x from the upper triangle: each stored a_ij (j > i) serves row i (gather) and row j
+// (scatter), so the largest pass of an iteration reads half the matrix. Each thread owns a block
+// of rows; what it scatters past its block goes to its spill buffer (columns lie within the
+// bandwidth of the row), which the owners of those rows add after a barrier, in thread order.
+void PressureSolver::multiply(const std::vector<double>& x, std::vector<double>& y) {
+  const std::size_t n = upper_.rows();
+#pragma omp parallel
+  {
+    const std::size_t t = omp_get_thread_num(), nt = omp_get_num_threads();
+    const std::size_t lo = n * t / nt, hi = n * (t + 1) / nt;
+    double* spill = spill_.data() + t * bandwidth_;
+    std::fill(spill, spill + bandwidth_, 0.0);
+    std::fill(y.begin() + lo, y.begin() + hi, 0.0);
+    for (std::size_t i = lo; i < hi; ++i) {
+      const double xi = x[i];
+      std::int64_t k = upper_.row[i];
+      double s = upper_.val[k] * xi;  // the diagonal leads each row
+      for (++k; k < upper_.row[i + 1]; ++k) {
+        const std::size_t j = upper_.col[k];
+        const double a = upper_.val[k];
+        s += a * x[j];
+        (j < hi ? y[j] : spill[j - hi]) += a * xi;
+      }
+      y[i] += s;
+    }
+#pragma omp barrier
+    for (std::size_t u = 0; u < t; ++u) {
+      const std::size_t from = n * (u + 1) / nt;  // where thread u's spill starts
+      for (std::size_t r = std::max(lo, from); r < std::min(hi, from + bandwidth_); ++r)
+        y[r] += spill_[u * bandwidth_ + (r - from)];
+    }
   }
 }
-
-}  // namespace
 
 PressureSolver::PressureSolver(config::Fluid::Preconditioner kind)
     : kind_(kind),
@@ -56,6 +81,24 @@ void PressureSolver::factorize(const CsrMatrix& a) {
         diagonal_[i] = k;
         inverse_diagonal_[i] = 1.0 / a.val[k];
       }
+  // The upper triangle with the diagonal (the tail of each sorted row) for the product.
+  upper_.row.resize(n + 1);
+  upper_.row[0] = 0;
+  bandwidth_ = 1;
+  for (std::size_t i = 0; i < n; ++i) {
+    upper_.row[i + 1] = upper_.row[i] + (a.row[i + 1] - diagonal_[i]);
+    bandwidth_ = std::max<std::size_t>(bandwidth_, a.col[a.row[i + 1] - 1] - i + 1);
+  }
+  upper_.col.resize(upper_.row[n]);
+  upper_.val.resize(upper_.row[n]);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    std::copy(a.col.begin() + diagonal_[i], a.col.begin() + a.row[i + 1],
+              upper_.col.begin() + upper_.row[i]);
+    std::copy(a.val.begin() + diagonal_[i], a.val.begin() + a.row[i + 1],
+              upper_.val.begin() + upper_.row[i]);
+  }
+  spill_.resize(static_cast<std::size_t>(omp_get_max_threads()) * bandwidth_);
   if (kind_ == config::Fluid::JACOBI) return;
   if (amg_) {
     amg_->setup(a);
@@ -119,7 +162,7 @@ SolveStats PressureSolver::solve(const CsrMatrix& a, const std::vector<double>& 
   z_.resize(n);
   p_.resize(n);
   q_.resize(n);
-  multiply(a, x, q_);
+  multiply(x, q_);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) r_[i] = b[i] - q_[i];
   const double b_norm = std::sqrt(dot(b, b));
@@ -133,7 +176,7 @@ SolveStats PressureSolver::solve(const CsrMatrix& a, const std::vector<double>& 
   p_ = z_;
   double rz = dot(r_, z_);
   for (int it = 1; it <= max_iterations; ++it) {
-    multiply(a, p_, q_);
+    multiply(p_, q_);
     const double alpha = rz / dot(p_, q_);
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {

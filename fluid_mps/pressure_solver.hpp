@@ -55,6 +55,7 @@ class PressureSolver {
  private:
   void factorize(const CsrMatrix& a);
   void precondition(const std::vector<double>& r, std::vector<double>& z);
+  void multiply(const std::vector<double>& x, std::vector<double>& y);
 
   config::Fluid::Preconditioner kind_;
   // IC(0) in its ILU(0) form: unit lower L and upper U = D L^T on A's pattern.
@@ -62,6 +63,9 @@ class PressureSolver {
   std::vector<std::int64_t> diagonal_;  // position of each row's diagonal in lu_
   std::vector<std::int32_t> position_;  // scratch: column -> position in the current row
   std::vector<double> inverse_diagonal_;
+  CsrMatrix upper_;            // the upper triangle with the diagonal, for the product
+  std::size_t bandwidth_ = 1;  // largest column - row + 1
+  std::vector<double> spill_;  // per thread: scatter past its block of rows
   std::vector<double> r_, z_, p_, q_;
   std::unique_ptr<Amg> amg_;
 };

@@ -1,9 +1,11 @@
 // The PPE's linear solve on the matrix it is built for: the Laplacian of Eq. 6 (4.01 l0 radius,
 // kernel of Eq. 3) on a square lattice, with p = 0 outside (the free surface's Dirichlet rows).
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "fluid_mps/pressure_solver.hpp"
 
@@ -85,16 +87,27 @@ TEST(DominantDiagonal, RoundsUpByLessThanOneUlp) {
 }
 
 // Each preconditioner's conjugate gradients recover the field whose product gave the source,
-// to 1e-6 of its size (residual 1e-10, condition number ~1e3 on 40 x 40).
+// to 1e-6 of its size (residual 1e-10, condition number ~1e3 on 40 x 40), on 1, 2 and 3 threads
+// (the product's scatter crosses the threads' blocks of rows), with the same iteration count.
 TEST(PressureSolver, EveryPreconditionerRecoversTheExactPressure) {
+  const int threads = omp_get_max_threads();
   for (auto kind : {config::Fluid::JACOBI, config::Fluid::INCOMPLETE_CHOLESKY,
                     config::Fluid::ALGEBRAIC_MULTIGRID}) {
-    double error = 0.0;
-    const SolveStats s = solve(40, kind, &error);
-    EXPECT_TRUE(s.converged) << config::Fluid::Preconditioner_Name(kind);
-    EXPECT_LT(s.residual, 1e-10);
-    EXPECT_LT(error, 1e-6) << config::Fluid::Preconditioner_Name(kind);
+    int iterations = -1;
+    for (int t : {1, 2, 3}) {
+      omp_set_num_threads(t);
+      double error = 0.0;
+      const SolveStats s = solve(40, kind, &error);
+      const std::string what =
+          config::Fluid::Preconditioner_Name(kind) + " on " + std::to_string(t) + " threads";
+      EXPECT_TRUE(s.converged) << what;
+      EXPECT_LT(s.residual, 1e-10) << what;
+      EXPECT_LT(error, 1e-6) << what;
+      if (iterations < 0) iterations = s.iterations;
+      EXPECT_NEAR(s.iterations, iterations, 1) << what;
+    }
   }
+  omp_set_num_threads(threads);
 }
 
 // Multigrid's defining property: the iteration count does not grow with the resolution, while
