@@ -1,7 +1,8 @@
 #pragma once
 // The pressure Poisson equation's linear solve: a symmetric positive definite matrix in
 // compressed rows (column indices sorted in each row), preconditioned conjugate gradients with
-// incomplete Cholesky IC(0) or Jacobi, warm-started from the previous pressure.
+// algebraic multigrid, incomplete Cholesky IC(0) or Jacobi, warm-started from the previous
+// pressure; the product reads the upper triangle only.
 #include <cmath>
 #include <cstdint>
 #include <limits>
