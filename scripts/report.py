@@ -103,6 +103,18 @@ def cs_current_speed(s):
     return [c * (v0 / v) ** 2 if abs(v) > 1e-3 else 0.0 for c, v in zip(s["cd"], s["vy"])]
 
 
+# The paper's Fig. 12b figure: the E = 0.1 GPa shell's radial displacement at 90 and 270 degrees
+# (not a change of diameter), mm, and its time after impact, ms.
+PAPER_RADIAL_MM, PAPER_RADIAL_MS = 6.4, 14.0
+
+
+def largest_radial(run, s):
+    """The shell's largest radial displacement (mm) and its time after impact (ms); the runs
+    reach the water one contact window, l0 / V0, after their start."""
+    k = max(range(len(s["t"])), key=lambda i: s["max_radial_dev"][i])
+    return 1e3 * s["max_radial_dev"][k], 1e3 * (s["t"][k] - contact_window(run, s))
+
+
 def slam_peak(w):
     """Index of the largest windowed value up to s/D = SLAM."""
     return max((i for i in range(len(w["cs"])) if w["penetration"][i] <= SLAM * D),
@@ -351,19 +363,16 @@ def main(argv):
             ax.plot(s["t"], [1e3 * v for v in s["d_horizontal"]], "--", label=n + " horizontal")
         finish(fig, ax, os.path.join(to, "diameters.png"), "t (s)", "change of diameter (mm)")
         lines += ["## Shell diameters", "", "![diameters](diameters.png)", ""]
-        # The paper's Fig. 12 figure is the radial displacement of points of the shell (6.4 mm at
-        # 90 and 270 degrees, 14 ms after impact, for E = 0.1 GPa), not a change of diameter.
         lines += ["| run | E (GPa) | largest radial displacement (mm) | after impact (ms) | "
                   "largest vertical-diameter change (mm) | reverse, taller than wide (mm) |",
                   "|---|---|---|---|---|---|"]
         for n, s in rings.items():
-            k = max(range(len(s["t"])), key=lambda i: s["max_radial_dev"][i])
-            impact = contact_window(data[n], s)
+            radial, when = largest_radial(data[n], s)
             e = case_value(data[n], "youngs_modulus")
-            lines.append(f"| {n} | {e / 1e9:g} | {1e3 * s['max_radial_dev'][k]:.1f} | "
-                         f"{1e3 * (s['t'][k] - impact):.1f} | {1e3 * min(s['d_vertical']):.1f} | "
+            lines.append(f"| {n} | {e / 1e9:g} | {radial:.1f} | {when:.1f} | "
+                         f"{1e3 * min(s['d_vertical']):.1f} | "
                          f"{1e3 * max(0.0, max(s['d_vertical'])):.1f} |")
-        lines += ["| the paper (Fig. 12b) | 0.1 | 6.4 | 14 | | 0.8 |", ""]
+        lines += [f"| the paper (Fig. 12b) | 0.1 | {PAPER_RADIAL_MM:g} | {PAPER_RADIAL_MS:g} | | 0.8 |", ""]
 
     # Peak force coefficient against Young's modulus (Fig. 13) and peak diameter change against
     # impact velocity (Fig. 15), for the runs whose cases say so.
@@ -389,11 +398,9 @@ def main(argv):
         if len(same_v0) > 1:
             fig, axes = plt.subplots(1, 2, figsize=(9, 4))
             es = [e / 1e9 for e, _ in same_v0]
-            ks = [max(range(len(entry[n]["t"])), key=lambda i: entry[n]["max_radial_dev"][i]) for _, n in same_v0]
-            radial = [1e3 * entry[n]["max_radial_dev"][k] for (_, n), k in zip(same_v0, ks)]
-            when = [1e3 * (entry[n]["t"][k] - contact_window(data[n], entry[n])) for (_, n), k in zip(same_v0, ks)]
-            for a, ys, paper, label in ((axes[0], radial, 6.4, "largest radial displacement (mm)"),
-                                        (axes[1], when, 14.0, "its time after impact (ms)")):
+            radial, when = zip(*(largest_radial(data[n], entry[n]) for _, n in same_v0))
+            for a, ys, paper, label in ((axes[0], radial, PAPER_RADIAL_MM, "largest radial displacement (mm)"),
+                                        (axes[1], when, PAPER_RADIAL_MS, "its time after impact (ms)")):
                 a.loglog(es, ys, "o-", label="this code")
                 a.loglog(es, [ys[0] * (es[0] / e) ** 0.5 for e in es], "k:", label="E^-1/2")
                 a.plot([0.1], [paper], "rs", label="the paper, E = 0.1 GPa")

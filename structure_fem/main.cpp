@@ -290,8 +290,8 @@ int fem_main(int argc, char** argv) {
     };
     const double start = wall_seconds();
     double solve_seconds = 0.0, output_seconds = 0.0;
-    unsigned long steps = 0, substeps = 0;
-    for (unsigned long step = 1;; ++step) {
+    unsigned long substeps = 0, step = 1;  // step: the coupling step under way, from 1
+    for (;; ++step) {
       const adapter::Decision d = participant.negotiate(model.stable_dt());
       if (d.stop) {
         if (d.checkpoint) save();  // the coupler ends the run here (a signal): a last one
@@ -311,7 +311,6 @@ int fem_main(int argc, char** argv) {
       load += fluid;
       for (unsigned s = 0; s < d.subcycles; ++s) newmark.step(d.dt / d.subcycles, load);
       solve_seconds += wall_seconds() - solve_start;
-      ++steps;
       substeps += d.subcycles;
       participant.advance(d.dt);
       if (d.checkpoint) save();
@@ -327,7 +326,7 @@ int fem_main(int argc, char** argv) {
     std::fprintf(stderr,
                  "structure_fem: profile: %.1f s wall over %lu steps (%lu Newmark steps): loads "
                  "and solve %.2f, output %.2f, waiting for the coupler %.1f s\n",
-                 wall_seconds() - start, steps, substeps, solve_seconds, output_seconds,
+                 wall_seconds() - start, step - 1, substeps, solve_seconds, output_seconds,
                  participant.waiting_seconds());
   } catch (const std::exception& e) {
     participant.fail(e.what());

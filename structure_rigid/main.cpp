@@ -70,8 +70,8 @@ int rigid_main(int argc, char** argv) {
       });
     };
     const double start = wall_seconds();
-    unsigned long steps = 0;
-    for (unsigned long step = 0;; ++step) {
+    unsigned long step = 0;  // coupling steps completed
+    for (;; ++step) {
       // Newmark is unconditionally stable for a rigid body: no limit of our own.
       const adapter::Decision d = participant.negotiate(std::numeric_limits<double>::infinity());
       if (d.stop) {
@@ -83,7 +83,6 @@ int rigid_main(int argc, char** argv) {
       load = body.resultant(participant.read_load());
       for (unsigned s = 0; s < d.subcycles; ++s) body.step(d.dt / d.subcycles, load);
       participant.advance(d.dt);
-      ++steps;
       if (d.checkpoint) save();
       if ((step + 1) % cfg.structure().series_every() == 0)
         record(series, participant.time(), body, load, measures);
@@ -93,7 +92,7 @@ int rigid_main(int argc, char** argv) {
     std::fprintf(stderr,
                  "structure_rigid: profile: %.1f s wall over %lu steps: own work %.2f s, waiting "
                  "for the coupler %.1f s\n",
-                 wall, steps, wall - waiting, waiting);
+                 wall, step, wall - waiting, waiting);
   } catch (const std::exception& e) {
     participant.fail(e.what());
     throw;
