@@ -103,7 +103,8 @@ int coupler_main(int argc, char** argv) {
       argc, argv,
       {"coupler",
        "CSS coupling daemon with KFBI mapping between fluid and structure",
-       {{"--print participants", "print the solver executables the case names, then exit"},
+       {{"--print participants|end_time",
+         "print the solver executables the case names, or its end time in seconds, then exit"},
         {"--newest-restart DIR",
          "print the newest step of DIR whose restart files are complete and valid, then exit"}}});
   const config::Case cfg = load_case(cl.case_file);
@@ -112,8 +113,13 @@ int coupler_main(int argc, char** argv) {
     return 0;
   }
   if (cl.extra.contains("--print")) {
-    if (cl.extra.at("--print") != "participants")
-      throw UserError("--print takes 'participants', not '" + cl.extra.at("--print") + "'");
+    const std::string& what = cl.extra.at("--print");
+    if (what == "end_time") {
+      std::printf("%.17g\n", cfg.end_time());
+      return 0;
+    }
+    if (what != "participants")
+      throw UserError("--print takes 'participants' or 'end_time', not '" + what + "'");
     const std::string fluid = cfg.has_fluid() ? cfg.fluid().solver() : "";
     const std::string structure = cfg.has_structure() ? cfg.structure().solver() : "";
     std::printf("%s%s%s\n", fluid.c_str(), fluid.empty() || structure.empty() ? "" : " ",
