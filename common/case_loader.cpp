@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "common/error.hpp"
+#include "common/schema_range.hpp"
 
 namespace mpsfem {
 
@@ -98,13 +99,6 @@ class Checker {
       fail(line_of(s, field(s, name), -1), os.str());
     }
   }
-  void positive(const Section& s, const char* name) const {
-    require(s, name);
-    range(s, name, 0.0, std::numeric_limits<double>::infinity(), false, "must be positive");
-  }
-  void non_negative(const Section& s, const char* name) const {
-    range(s, name, 0.0, std::numeric_limits<double>::max(), true, "must not be negative");
-  }
 
   [[noreturn]] void fail(int line, const std::string& path, const std::string& why) const {
     fail(line, path + ": " + why);
@@ -113,25 +107,32 @@ class Checker {
     throw UserError(file_ + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + text);
   }
 
-  // Every real number of the section and of what it contains is finite (NaN and infinities
-  // parse, but no field of a case means anything with them).
-  void finite_everywhere(const Section& s) const {
+  // Every number given in the section and in what it contains is finite (NaN and infinities
+  // parse, but no field of a case means anything with them) and inside its field's range in the
+  // schema (proto/options.proto; the defaults are, as a test checks).
+  void values_everywhere(const Section& s) const {
     const pb::Reflection* r = s.msg->GetReflection();
     std::vector<const pb::FieldDescriptor*> fields;
     r->ListFields(*s.msg, &fields);
     for (const pb::FieldDescriptor* fd : fields) {
       if (fd->cpp_type() == pb::FieldDescriptor::CPPTYPE_MESSAGE) {
         if (!fd->is_repeated()) {
-          finite_everywhere(child(s, fd->name().c_str(), false));
+          values_everywhere(child(s, fd->name().c_str(), false));
         } else {
           for (int i = 0; i < r->FieldSize(*s.msg, fd); ++i)
-            finite_everywhere(element(s, fd->name().c_str(), i));
+            values_everywhere(element(s, fd->name().c_str(), i));
         }
-      } else if (fd->cpp_type() == pb::FieldDescriptor::CPPTYPE_DOUBLE && !fd->is_repeated()) {
-        const double v = r->GetDouble(*s.msg, fd);
-        if (!std::isfinite(v)) {
+      } else if (!fd->is_repeated()) {
+        const double v = value(s, fd->name().c_str());
+        std::string why;
+        if (fd->cpp_type() == pb::FieldDescriptor::CPPTYPE_DOUBLE && !std::isfinite(v))
+          why = "must be a finite number";
+        else if (const std::optional<Interval> range = schema_range(*fd);
+                 range && !range->contains(v))
+          why = range->requirement();
+        if (!why.empty()) {
           std::ostringstream os;
-          os << join(s, fd->name().c_str()) << " = " << v << ": must be a finite number";
+          os << join(s, fd->name().c_str()) << " = " << v << ": " << why;
           fail(line_of(s, fd, -1), os.str());
         }
       }
@@ -167,28 +168,8 @@ void check_rectangle(const Checker& c, const Section& rect) {
 }
 
 void check_fluid(const Checker& c, const Section& fluid, bool coupled) {
-  c.positive(fluid, "density");
-  c.positive(fluid, "l0");
-  c.non_negative(fluid, "kinematic_viscosity");
-  c.range(fluid, "cfl", 0.0, 1.0, false, "Eq. 20 needs 0 < C < 1");
-  c.range(fluid, "gamma", 0.0, 1.0, true, "the source-term weight of Eq. 8 lies in [0, 1]");
-  c.range(fluid, "divergence_relaxation", std::numeric_limits<double>::min(), 1.0, true,
-          "lies in (0, 1]");
-  c.non_negative(fluid, "fixed_dt");
-  c.range(fluid, "snapshot_every", 1, 1e9, true, "lies in [1, 10^9]");
-  c.range(fluid, "series_every", 1, 1e9, true, "lies in [1, 10^9]");
-  c.range(fluid, "ppe_tolerance", 0.0, 1.0, false, "must lie in (0, 1)");
-  c.range(fluid, "ppe_max_iterations", 1, 1e9, true, "lies in [1, 10^9]");
-  c.range(fluid, "collision_distance", 0.0, 1.0, false, "is a fraction of l0 in (0, 1)");
-  c.range(fluid, "collision_restitution", 0.0, 1.0, true, "must lie in [0, 1]");
-  c.range(fluid, "reorder_every", 1, 1e9, true, "lies in [1, 10^9]");
-  c.non_negative(fluid, "max_velocity");
-  c.range(fluid, "threads", 0, 4096, true, "lies in [0, 4096] (0: all cores)");
-  c.range(fluid, "gradient_radius", 1.0, 10.0, false, "is in l0 and must lie in (1, 10)");
-  c.range(fluid, "laplacian_radius", 1.0, 10.0, false, "is in l0 and must lie in (1, 10)");
-  c.range(fluid, "surface_density", 0.0, 1.0, false, "must lie in (0, 1)");
-  c.range(fluid, "interior_density", 0.0, 1.0, false, "must lie in (0, 1)");
-  c.range(fluid, "surface_asymmetry", 0.0, 10.0, false, "must lie in (0, 10)");
+  c.require(fluid, "density");
+  c.require(fluid, "l0");
   for (int i = 0; i < c.count(fluid, "probes"); ++i) {
     const Section probe = c.element(fluid, "probes", i);
     c.require(probe, "name");
@@ -227,10 +208,9 @@ void check_fluid(const Checker& c, const Section& fluid, bool coupled) {
 }
 
 void check_rigid(const Checker& c, const Section& rigid) {
-  c.positive(rigid, "mass");
-  c.positive(rigid, "moment_of_inertia");
+  c.require(rigid, "mass");
+  c.require(rigid, "moment_of_inertia");
   c.require(rigid, "surface_nodes");
-  c.range(rigid, "surface_nodes", 3, 1e7, true, "lies in [3, 10^7] (a closed surface needs 3)");
 }
 
 // The field is not set (it is taken from `source` instead).
@@ -243,24 +223,13 @@ void absent(const Checker& c, const Section& s, const char* name, const std::str
 
 void check_fem(const Checker& c, const Section& fem, const config::Body* body) {
   const bool plate = body && body->has_plate();
-  c.positive(fem, "youngs_modulus");
-  c.positive(fem, "density");
+  c.require(fem, "youngs_modulus");
+  c.require(fem, "density");
   if (plate)
     absent(c, fem, "thickness", "body.plate.thickness");
   else
-    c.positive(fem, "thickness");
-  c.range(fem, "poisson_ratio", -1.0, 0.5, false, "must lie in (-1, 0.5)");
+    c.require(fem, "thickness");
   c.require(fem, "elements");
-  c.range(fem, "elements", 1, 1e7, true, "lies in [1, 10^7]");
-  c.range(fem, "layers", 1, 1e4, true, "lies in [1, 10^4]");
-  for (const char* f :
-       {"rayleigh_mass", "rayleigh_stiffness", "damping_ratio_1", "damping_frequency_1",
-        "damping_ratio_2", "damping_frequency_2", "fixed_dt"})
-    c.non_negative(fem, f);
-  c.range(fem, "snapshot_every", 1, 1e9, true, "lies in [1, 10^9]");
-  c.range(fem, "newton_tolerance", 0.0, 1.0, false, "must lie in (0, 1)");
-  c.range(fem, "newton_max_iterations", 1, 1e6, true, "lies in [1, 10^6]");
-  c.range(fem, "load_steps", 1, 1e6, true, "lies in [1, 10^6]");
   const auto& f = static_cast<const config::FemStructure&>(*fem.msg);
   if (f.corotational() && f.element() != config::FemStructure::FRAME)
     c.fail(fem.line, fem.path + ".corotational", "is implemented for FRAME elements only");
@@ -269,7 +238,7 @@ void check_fem(const Checker& c, const Section& fem, const config::Body* body) {
   if (f.has_ring()) {
     if (!body || !body->has_circle())
       c.fail(fem.line, fem.path + ".ring", "needs body.circle for its outer radius");
-    c.range(fem, "elements", 3, 1e7, true, "lies in [3, 10^7] (a ring needs 3)");
+    c.range(fem, "elements", 3, 1e7, true, "must lie in [3, 1e7] (a ring needs 3)");
   } else {
     const Section beam = c.child(fem, "beam", true);
     if (plate) {
@@ -277,7 +246,7 @@ void check_fem(const Checker& c, const Section& fem, const config::Body* body) {
         absent(c, beam, name, std::string("body.plate.") + name);
     } else {
       c.child(beam, "root", true);
-      c.positive(beam, "length");
+      c.require(beam, "length");
     }
   }
   if (body && body->has_plate() && !f.has_beam())
@@ -289,20 +258,8 @@ void check_fem(const Checker& c, const Section& fem, const config::Body* body) {
 }
 
 void check_coupling(const Checker& c, const Section& coupling) {
-  c.positive(coupling, "max_dt");
-  c.positive(coupling, "kfbi_radius");
-  c.positive(coupling, "heartbeat_interval");
-  c.positive(coupling, "participant_timeout");
-  c.positive(coupling, "connect_timeout");
-  c.range(coupling, "load_relaxation", std::numeric_limits<double>::min(), 1.0, true,
-          "must lie in (0, 1]");
+  c.require(coupling, "max_dt");
   const auto& k = static_cast<const config::Coupling&>(*coupling.msg);
-  const Section implicit = c.child(coupling, "implicit", false);
-  c.range(implicit, "tolerance", 0.0, 1.0, false, "must lie in (0, 1)");
-  c.range(implicit, "max_iterations", 1, 1000, true, "lies in [1, 1000]");
-  c.range(implicit, "initial_relaxation", 0.0, 1.0, false, "must lie in (0, 1)");
-  c.range(implicit, "reuse_steps", 0, 100, true, "lies in [0, 100]");
-  c.range(implicit, "filter", 0.0, 1.0, false, "must lie in (0, 1)");
   if (k.scheme() == config::Coupling::IMPLICIT && k.load_relaxation() != 1.0)
     c.fail(Checker::line_of(coupling,
                             coupling.msg->GetDescriptor()->FindFieldByName("load_relaxation"), -1),
@@ -432,12 +389,12 @@ config::Case parse_case(const std::string& text, const std::string& path) {
 
   const Checker c(path);
   const Section root{&cfg, &tree, "", 0};
-  c.finite_everywhere(root);
+  c.values_everywhere(root);
   c.require(root, "name");
   if (cfg.name().size() > 100)
     c.fail(Checker::line_of(root, root.msg->GetDescriptor()->FindFieldByName("name"), -1),
            "name: " + std::to_string(cfg.name().size()) + " characters, at most 100");
-  c.positive(root, "end_time");
+  c.require(root, "end_time");
   c.child(root, "gravity", true);
   if (!cfg.has_fluid() && !cfg.has_structure())
     c.fail(1, "a case needs a fluid section, a structure section, or both");
@@ -445,7 +402,6 @@ config::Case parse_case(const std::string& text, const std::string& path) {
   if (cfg.has_fluid()) check_fluid(c, c.child(root, "fluid", true), coupled);
   if (cfg.has_structure()) {
     const Section structure = c.child(root, "structure", true);
-    c.range(structure, "series_every", 1, 1e9, true, "lies in [1, 10^9]");
     if (cfg.structure().solver() == "structure_rigid" || cfg.structure().has_rigid())
       check_rigid(c, c.child(structure, "rigid", true));
     if (cfg.structure().solver() == "structure_fem" || cfg.structure().has_fem())
@@ -465,14 +421,14 @@ config::Case parse_case(const std::string& text, const std::string& path) {
     if (cfg.body().has_plate()) {
       const Section plate = c.child(body, "plate", true);
       c.child(plate, "root", true);
-      c.positive(plate, "length");
-      c.positive(plate, "thickness");
+      c.require(plate, "length");
+      c.require(plate, "thickness");
       at_least_l0(plate, "thickness", cfg.body().plate().thickness());
       at_least_l0(plate, "length", cfg.body().plate().length());
     } else {
       const Section circle = c.child(body, "circle", true);
       c.child(circle, "center", true);
-      c.positive(circle, "radius");
+      c.require(circle, "radius");
       at_least_l0(circle, "radius", cfg.body().circle().radius());
     }
   }

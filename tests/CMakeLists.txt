@@ -53,6 +53,11 @@ mpsfem_test(test_pressure_solver LABEL unit SOURCES fluid_mps/test_pressure_solv
 mpsfem_test(test_mps_body LABEL unit SOURCES fluid_mps/test_body.cpp)
 mpsfem_test(test_repeat_step LABEL unit THREADS 2 SOURCES fluid_mps/test_repeat_step.cpp)
 mpsfem_test(test_fem LABEL unit SOURCES structure_fem/test_fem.cpp)
+# The committed case reference is the one the build generates from proto/case.proto.
+add_test(NAME case_reference_is_current
+         COMMAND sh -c "diff -u \"$0\" \"$1\" || { echo \"docs/case-reference.md is out of date: copy $1 over it\"; exit 1; }"
+                 ${PROJECT_SOURCE_DIR}/docs/case-reference.md ${MPSFEM_CASE_REFERENCE})
+set_tests_properties(case_reference_is_current PROPERTIES LABELS unit)
 
 mpsfem_test(test_protocol LABEL integration SOURCES coupler/test_protocol.cpp LAUNCHES coupler)
 mpsfem_test(test_coupled_standin LABEL integration SOURCES integration/test_coupled_standin.cpp

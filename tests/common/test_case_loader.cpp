@@ -3,11 +3,14 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
 
+#include "case.pb.h"
 #include "common/case_loader.hpp"
 #include "common/error.hpp"
+#include "common/schema_range.hpp"
 
 namespace {
 
@@ -80,7 +83,7 @@ TEST(CaseLoader, CflOutsideItsRangeIsRefused) {
 TEST(CaseLoader, DivergenceRelaxationOfZeroIsRefused) {
   const std::string e =
       error_of(replace(kGood, "l0: 0.01", "l0: 0.01\n  divergence_relaxation: 0"));
-  EXPECT_NE(e.find(":7: fluid.divergence_relaxation = 0: lies in (0, 1]"), std::string::npos) << e;
+  EXPECT_NE(e.find(":7: fluid.divergence_relaxation = 0: must lie in (0, 1]"), std::string::npos) << e;
 }
 
 std::string gate_case() {
@@ -120,9 +123,9 @@ TEST(CaseLoader, NonFiniteNumbersAnywhereAreRefusedWithTheirLine) {
 
 TEST(CaseLoader, OutOfRangeCountsNameTheRange) {
   const std::string e = error_of(replace(kGood, "l0: 0.01", "l0: 0.01\n  threads: -4"));
-  EXPECT_NE(e.find(":7: fluid.threads = -4: lies in [0, 4096]"), std::string::npos) << e;
+  EXPECT_NE(e.find(":7: fluid.threads = -4: must lie in [0, 4096]"), std::string::npos) << e;
   const std::string n = error_of(replace(gate_case(), "elements: 50", "elements: 2000000000"));
-  EXPECT_NE(n.find("structure.fem.elements = 2e+09: lies in [1, 10^7]"), std::string::npos) << n;
+  EXPECT_NE(n.find("structure.fem.elements = 2e+09: must lie in [1, 1e7]"), std::string::npos) << n;
 }
 
 TEST(CaseLoader, LongNameIsRefused) {
@@ -156,6 +159,50 @@ TEST(CaseLoader, SolverInTheWrongRoleIsRefused) {
   EXPECT_NE(e.find("structure.solver = \"fluid_mps\": is not a structure solver"),
             std::string::npos)
       << e;
+}
+
+// Every (range) of the schema is an interval, and every default lies in its field's range: the
+// loader checks only the values a case gives, so a default outside would pass unchecked.
+void check_schema_ranges(const google::protobuf::Descriptor& d, std::set<std::string>& seen,
+                         int& ranged) {
+  if (!seen.insert(d.full_name()).second) return;
+  for (int i = 0; i < d.field_count(); ++i) {
+    const google::protobuf::FieldDescriptor& f = *d.field(i);
+    if (f.message_type()) {
+      check_schema_ranges(*f.message_type(), seen, ranged);
+      continue;
+    }
+    std::optional<mpsfem::Interval> range;
+    EXPECT_NO_THROW(range = mpsfem::schema_range(f)) << f.full_name();
+    if (!range) continue;
+    ++ranged;
+    if (!f.has_default_value()) continue;
+    const double v = f.cpp_type() == google::protobuf::FieldDescriptor::CPPTYPE_DOUBLE
+                         ? f.default_value_double()
+                         : f.default_value_int32();
+    EXPECT_TRUE(range->contains(v)) << f.full_name() << " = " << v << " outside " << range->text;
+  }
+}
+
+TEST(CaseSchema, DefaultsLieInTheirRanges) {
+  std::set<std::string> seen;
+  int ranged = 0;
+  check_schema_ranges(*mpsfem::config::Case::descriptor(), seen, ranged);
+  EXPECT_GE(ranged, 59);  // 59 ranged fields when this was written; fewer: the walk missed some
+}
+
+TEST(CaseSchema, IntervalsParseAndTheirEndsCount) {
+  const auto open = mpsfem::parse_interval("(0, 1]");
+  ASSERT_TRUE(open);
+  EXPECT_FALSE(open->contains(0.0));
+  EXPECT_TRUE(open->contains(1.0));
+  EXPECT_TRUE(open->contains(1e-300));
+  EXPECT_EQ(open->requirement(), "must lie in (0, 1]");
+  EXPECT_EQ(mpsfem::parse_interval("(0, inf)")->requirement(), "must be positive");
+  EXPECT_EQ(mpsfem::parse_interval("[0, inf)")->requirement(), "must not be negative");
+  EXPECT_TRUE(mpsfem::parse_interval("[-inf, inf]")->contains(-1e308));
+  for (const char* bad : {"", "0, 1", "(1, 0)", "(a, 1)", "(0 1)", "(0, 1", "(nan, 1)", "(0,, 1)"})
+    EXPECT_FALSE(mpsfem::parse_interval(bad)) << bad;
 }
 
 TEST(CaseLoader, MissingFileIsAClearError) {
