@@ -83,7 +83,8 @@ TEST(CaseLoader, CflOutsideItsRangeIsRefused) {
 TEST(CaseLoader, DivergenceRelaxationOfZeroIsRefused) {
   const std::string e =
       error_of(replace(kGood, "l0: 0.01", "l0: 0.01\n  divergence_relaxation: 0"));
-  EXPECT_NE(e.find(":7: fluid.divergence_relaxation = 0: must lie in (0, 1]"), std::string::npos) << e;
+  EXPECT_NE(e.find(":7: fluid.divergence_relaxation = 0: must lie in (0, 1]"), std::string::npos)
+      << e;
 }
 
 std::string gate_case() {
