@@ -44,6 +44,7 @@ add_subdirectory(coupler)
 add_subdirectory(structure_rigid)
 add_subdirectory(fluid_mps)
 add_subdirectory(structure_fem)
+add_subdirectory(examples/python_structure)
 
 if(MPSFEM_FUZZ)
   add_subdirectory(fuzz)

@@ -1,0 +1,256 @@
+#!/usr/bin/env python3
+"""A structure participant in Python: a rigid body in the plane, coupled to any fluid
+participant through the coupler's protocol (docs/protocol.md), with pyzmq and the Protocol
+Buffers classes protoc generates from proto/coupling.proto and proto/case.proto at build time.
+
+The body is the one of structure_rigid (same equations, to rounding): three degrees of freedom
+(x, y, theta) about the centre of body.circle, interface nodes evenly spaced on the circle,
+gravity, the case's fixed degrees of freedom, and Newmark's average acceleration (Eqs. 14-15,
+beta = 1/4, gamma = 1/2). It writes OUTPUT/structure_series.csv as structure_rigid does.
+
+  python_structure --case CASE --output DIR [--endpoint ENDPOINT]
+"""
+import argparse
+import math
+import os
+import signal
+import sys
+import time
+
+import zmq
+from google.protobuf import text_format
+
+import case_pb2
+import coupling_pb2 as wire
+
+PROTOCOL_VERSION = 2
+NAME = "python_structure"
+
+
+class RigidBody:
+    """x, y, theta of the centre; velocities; accelerations; the nodes' offsets from the centre."""
+
+    def __init__(self, cfg):
+        r, c = cfg.structure.rigid, cfg.body.circle
+        self.mass = (r.mass, r.mass, r.moment_of_inertia)
+        self.free = tuple(0.0 if fixed else 1.0 for fixed in (r.fix_x, r.fix_y, r.fix_rotation))
+        self.forced = r.forced_motion
+        self.gravity_load = (r.mass * cfg.gravity.x, r.mass * cfg.gravity.y, 0.0)
+        v0 = cfg.body.initial_velocity
+        self.q = [c.center.x, c.center.y, 0.0]
+        self.v = [v0.x * self.free[0], v0.y * self.free[1], 0.0]
+        self.a = self.acceleration((0.0, 0.0, 0.0))  # replaced by the first step's load
+        self.started = False
+        n = r.surface_nodes
+        self.offsets, self.positions0, self.normals0, self.areas, self.segments = [], [], [], [], []
+        for i in range(n):
+            phi = 2.0 * math.pi * i / n
+            nx, ny = math.cos(phi), math.sin(phi)
+            self.offsets += [c.radius * nx, c.radius * ny]
+            self.positions0 += [self.q[0] + c.radius * nx, self.q[1] + c.radius * ny]
+            self.normals0 += [nx, ny]
+            self.areas.append(2.0 * math.pi * c.radius / n)
+            self.segments += [i, (i + 1) % n]
+
+    def nodes(self):
+        return len(self.areas)
+
+    def rotated_offset(self, i, c, s):
+        ox, oy = self.offsets[2 * i], self.offsets[2 * i + 1]
+        return c * ox - s * oy, s * ox + c * oy
+
+    def interface_state(self):
+        """Displacement from the reference and velocity of every node, interleaved (x, y)."""
+        c, s = math.cos(self.q[2]), math.sin(self.q[2])
+        d, u = [], []
+        for i in range(self.nodes()):
+            rx, ry = self.rotated_offset(i, c, s)
+            d += [self.q[0] + rx - self.positions0[2 * i], self.q[1] + ry - self.positions0[2 * i + 1]]
+            u += [self.v[0] - self.v[2] * ry, self.v[1] + self.v[2] * rx]
+        return d, u
+
+    def resultant(self, load):
+        """(fx, fy, torque) of the coupler's load on the current configuration: nodal pressures
+        acting as -p n A on the turned surface, or nodal forces."""
+        c, s = math.cos(self.q[2]), math.sin(self.q[2])
+        pressure = len(load.pressure) > 0
+        f = [0.0, 0.0, 0.0]
+        for i in range(self.nodes()):
+            rx, ry = self.rotated_offset(i, c, s)
+            if pressure:
+                nx, ny = self.normals0[2 * i], self.normals0[2 * i + 1]
+                fx = -load.pressure[i] * (c * nx - s * ny) * self.areas[i]
+                fy = -load.pressure[i] * (s * nx + c * ny) * self.areas[i]
+            else:
+                fx, fy = load.nodal_force[2 * i], load.nodal_force[2 * i + 1]
+            f[0] += fx
+            f[1] += fy
+            f[2] += rx * fy - ry * fx
+        return f
+
+    def acceleration(self, fluid_load):
+        if self.forced:
+            return [0.0, 0.0, 0.0]
+        return [(fluid_load[k] + self.gravity_load[k]) / self.mass[k] * self.free[k] for k in range(3)]
+
+    def step(self, dt, fluid_load):
+        """Eq. 15 with beta = 1/4, then Eq. 14 with gamma = 1/2."""
+        a_new = self.acceleration(fluid_load)
+        if not self.started:  # the load at t = 0 is first known now
+            self.a = a_new
+        self.started = True
+        for k in range(3):
+            self.q[k] += dt * self.v[k] + 0.25 * dt * dt * (self.a[k] + a_new[k])
+            self.v[k] += 0.5 * dt * (self.a[k] + a_new[k])
+        self.a = a_new
+
+    def state(self):
+        return (list(self.q), list(self.v), list(self.a), self.started)
+
+    def restore(self, state):
+        self.q, self.v, self.a = (list(x) for x in state[:3])
+        self.started = state[3]
+
+
+class CouplerLink:
+    """The DEALER socket to the coupler: one Envelope a frame, heartbeats while waiting, and the
+    coupler's silence or error as a failure."""
+
+    def __init__(self, endpoint, timing):
+        self.heartbeat, self.timeout, self.connect_timeout = timing
+        self.socket = zmq.Context.instance().socket(zmq.DEALER)
+        self.socket.setsockopt(zmq.LINGER, 2000)
+        self.socket.connect(endpoint)
+        self.waiting = 0.0
+
+    def send(self, **body):
+        envelope = wire.Envelope(protocol_version=PROTOCOL_VERSION, **body)
+        self.socket.send(envelope.SerializeToString())
+
+    def receive(self, kind, patience=None):
+        """The next message of the given kind; heartbeats are answered, anything else fails."""
+        patience = patience or self.timeout
+        started = last_heard = time.monotonic()
+        while True:
+            if self.socket.poll(int(self.heartbeat * 1000)):
+                envelope = wire.Envelope()
+                envelope.ParseFromString(self.socket.recv())
+                last_heard = time.monotonic()
+                got = envelope.WhichOneof("body")
+                if got == kind:
+                    self.waiting += time.monotonic() - started
+                    return getattr(envelope, kind)
+                if got == "error":
+                    raise CouplerGone(f"the coupler stopped the run: {envelope.error.message}")
+                if got != "heartbeat":
+                    raise RuntimeError(f"the coupler sent {got} where the protocol expects {kind}")
+            elif time.monotonic() - last_heard > patience:
+                raise CouplerGone(f"the coupler has been silent for {patience:g} s")
+            self.send(heartbeat=wire.Heartbeat())
+
+
+class CouplerGone(Exception):
+    """The coupler ended the run or fell silent: nobody is left to tell."""
+
+
+def load_case(path):
+    cfg = case_pb2.Case()
+    with open(path) as f:
+        text_format.Parse(f.read(), cfg)
+    if not cfg.structure.HasField("rigid") or not cfg.body.HasField("circle"):
+        raise ValueError(f"{path}: {NAME} needs structure.rigid and body.circle")
+    if cfg.coupling.checkpoint_every > 0:
+        raise ValueError(f"{path}: coupling.checkpoint_every = {cfg.coupling.checkpoint_every}: "
+                         f"{NAME} writes no restart files; leave it out")
+    return cfg
+
+
+class Series:
+    """OUTPUT/structure_series.csv, a row as it comes (the columns of structure_rigid's)."""
+
+    def __init__(self, path):
+        self.file = open(path, "w")
+        self.file.write("t,x,y,theta,vx,vy,omega,fx,fy\n")
+        self.file.flush()
+
+    def record(self, t, body, f):
+        row = [t, *body.q, *body.v, f[0], f[1]]
+        self.file.write(",".join("%.12g" % v for v in row) + "\n")
+        self.file.flush()
+
+
+def run(cfg, link, body, series):
+    interface = wire.Interface(dimension=2, positions=body.positions0, normals=body.normals0,
+                               areas=body.areas, connectivity=body.segments, spacing=body.areas[0])
+    link.send(hello=wire.Hello(role=wire.STRUCTURE, solver_name=NAME, solver_version="1",
+                               interface=interface))
+    welcome = link.receive("welcome", patience=link.connect_timeout)
+    step, t, load = 0, 0.0, [0.0, 0.0, 0.0]
+    series.record(t, body, load)
+    while True:
+        link.send(dt_proposal=wire.DtProposal(step=step, time=t, dt_max=math.inf))
+        decision = link.receive("dt_decision")
+        if decision.stop:
+            link.send(shutdown=wire.Shutdown(reason="done"))
+            return step
+        d, u = body.interface_state()
+        link.send(state=wire.InterfaceState(step=step, time=t, displacement=d, velocity=u))
+        start = body.state()
+        while True:  # one pass in the explicit scheme; until converged in the implicit one
+            received = link.receive("load")
+            load = body.resultant(received)
+            for _ in range(decision.subcycles):
+                body.step(decision.dt / decision.subcycles, load)
+            if not welcome.implicit:
+                break
+            d, u = body.interface_state()
+            link.send(state=wire.InterfaceState(step=step, time=t + decision.dt, displacement=d,
+                                                velocity=u, iteration=received.iteration))
+            if not link.receive("convergence").repeat:
+                break
+            body.restore(start)
+        step += 1
+        t += decision.dt
+        if step % cfg.structure.series_every == 0:
+            series.record(t, body, load)
+
+
+def main():
+    parser = argparse.ArgumentParser(prog=NAME, description=__doc__.split("\n\n")[0])
+    parser.add_argument("--case", required=True)
+    parser.add_argument("--output", required=True)
+    parser.add_argument("--endpoint")
+    parser.add_argument("--restart", help="not supported: this example writes no restart files")
+    parser.add_argument("--restart-step")
+    args = parser.parse_args()
+    # Ctrl-C reaches every process of the run; the coupler's decision ends this one.
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    link = None
+    try:
+        if args.restart:
+            raise ValueError(f"--restart {args.restart}: {NAME} writes no restart files to resume from")
+        cfg = load_case(args.case)
+        k = cfg.coupling
+        link = CouplerLink(args.endpoint or k.endpoint,
+                           (k.heartbeat_interval, k.participant_timeout, k.connect_timeout))
+        series = Series(os.path.join(args.output, "structure_series.csv"))
+        started = time.monotonic()
+        steps = run(cfg, link, RigidBody(cfg), series)
+        wall = time.monotonic() - started
+        print(f"{NAME}: profile: {wall:.1f} s wall over {steps} steps: own work "
+              f"{wall - link.waiting:.2f} s, waiting for the coupler {link.waiting:.1f} s",
+              file=sys.stderr)
+        return 0
+    except CouplerGone as e:
+        print(f"{NAME}: error: {e}", file=sys.stderr)
+        return 1
+    except Exception as e:  # this solver's failure: the coupler is told, then the run ends
+        print(f"{NAME}: error: {e}", file=sys.stderr)
+        if link is not None:
+            link.send(error=wire.Error(code=wire.Error.SOLVER_FAILURE, message=str(e),
+                                       role=wire.STRUCTURE, solver_name=NAME))
+        return 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
