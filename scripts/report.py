@@ -8,6 +8,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from render import draw_frame  # noqa: E402  (scripts/render.py, beside this file)
 
 D = 0.11  # cylinder diameter of the paper's cases
 GATE_TIMES = [0.04, 0.08, 0.12, 0.16, 0.20, 0.24]  # s, the snapshots of the gate's figure
@@ -148,17 +149,12 @@ def water_entry_section(data, entry, to):
         fig, axes = plt.subplots(1, len(times), figsize=(3 * len(times), 2.8), squeeze=False)
         for ax, t in zip(axes[0], times):
             tf, f = nearest(fluid, run_time(t, v0, l0))
-            wet = f["kind"] == 0
-            sc = ax.scatter(f["x"][wet], f["y"][wet], c=f["p"][wet], s=0.5, cmap="viridis", vmin=0,
-                            vmax=0.5 * 1000 * v0 * v0)
-            solid = f["kind"] != 0
-            ax.scatter(f["x"][solid], f["y"][solid], s=0.5, c="0.6")
+            sc = draw_frame(ax, f, None, 0, 0.5 * 1000 * v0 * v0)
             ax.set_xlim(-0.2, 0.2)
             # The water's surface and the body: a deep neutral-buoyant cylinder moves the window.
             k = min(range(len(s["t"])), key=lambda i: abs(s["t"][i] - tf))
             bottom = max(0.0, min(0.15, s["y"][k] - 0.1))
             ax.set_ylim(bottom, bottom + 0.3)
-            ax.set_aspect("equal")
             ax.set_title(f"paper t = {t:.3f} s (run {tf:.3f} s)", fontsize=7)
         fig.colorbar(sc, ax=axes, shrink=0.7, label="p (Pa), scale 0.5 rho V0^2")
         path = f"entry_{n}.png"
@@ -277,17 +273,10 @@ def gate_section(data, gates, to):
         fig, axes = plt.subplots(2, 3, figsize=(9, 5.4), sharex=True, sharey=True)
         for ax, t in zip(axes.flat, GATE_TIMES):
             tf, f = nearest(fluid, t)
-            wet = f["kind"] == 0
-            sc = ax.scatter(f["x"][wet], f["y"][wet], c=f["p"][wet], s=0.3, cmap="viridis",
-                            vmin=0, vmax=1500)
-            solid = f["kind"] != 0
-            ax.scatter(f["x"][solid], f["y"][solid], s=0.3, c="0.6")
-            _, g = nearest(gate, t)
-            ax.plot(g["x"], g["y"], "r-", lw=1.2)
+            sc = draw_frame(ax, f, nearest(gate, t)[1], 0, 1500, size=0.3)
             ax.set_title(f"t = {tf:.3f} s", fontsize=8)
             ax.set_xlim(0.0, 0.25)
             ax.set_ylim(-0.005, 0.16)
-            ax.set_aspect("equal")
         fig.colorbar(sc, ax=axes, shrink=0.6, label="p (Pa)")
         path = f"gate_{n}.png"
         fig.savefig(os.path.join(to, path), dpi=90)

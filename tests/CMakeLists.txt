@@ -76,6 +76,7 @@ mpsfem_script_test(run_script_names_who_failed_and_leaves_nothing run_script_fau
 mpsfem_script_test(results_survive_a_kill_at_any_step kill_at_any_step.sh integration PROCESSORS 2)
 mpsfem_script_test(damaged_restart_files_are_passed_over corrupted_restart.sh integration PROCESSORS 2)
 mpsfem_script_test(paraview_opens_every_result paraview.sh integration PROCESSORS 2)
+mpsfem_script_test(render_draws_the_run_s_snapshots render.sh integration PROCESSORS 2)
 
 mpsfem_test(test_hydrostatic LABEL slow THREADS 2 SOURCES fluid_mps/test_hydrostatic.cpp)
 mpsfem_test(test_dam_break LABEL slow THREADS 2 SOURCES fluid_mps/test_dam_break.cpp)
