@@ -43,6 +43,14 @@ void Output::snapshot(const Solver& s) {
   for_each_state_field(
       ps, [&](const char* name, const std::vector<double>& v) { snapshots_.write(name, v); });
   snapshots_.write_vector("velocity", ps.u[0], ps.u[1]);
+  // The interface: each interface particle's current outward normal (0 elsewhere), so that
+  // ParaView can draw the load -p n on the body beside the pressure.
+  normal_[0].assign(n, 0.0);
+  normal_[1].assign(n, 0.0);
+  const std::vector<double>& normals = s.interface_normals();
+  for (std::size_t k = 0; k < normals.size() / kDim; ++k)
+    for (int d = 0; d < kDim; ++d) normal_[d][ps.first_body + k] = normals[k * kDim + d];
+  snapshots_.write_vector("normal", normal_[0], normal_[1]);
   ints_.resize(n);
   for (std::size_t i = 0; i < n; ++i) ints_[i] = static_cast<int>(ps.kind[i]);
   snapshots_.write("kind", ints_);

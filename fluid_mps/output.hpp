@@ -24,6 +24,7 @@ class Output {
   Snapshots snapshots_;
   std::vector<double> row_, field_;
   std::vector<int> ints_;
+  std::array<std::vector<double>, kDim> normal_;  // snapshot workspace: interface normals
 };
 
 }  // namespace mpsfem::mps

@@ -55,6 +55,8 @@ class Solver {
   // normals turned as the body has turned).
   void interface_pressure(std::span<double> out) const;
   std::array<double, kDim> body_force() const;
+  // Current outward normals of the interface particles (particles first_body + k), interleaved.
+  const std::vector<double>& interface_normals() const { return body_normals_; }
   double probe_pressure(double x, double y) const;
   double front_x() const;        // largest x of fluid within 2 l0 of the floor, from the left wall
   double level(double x) const;  // highest fluid within l0 of x, above the tank floor

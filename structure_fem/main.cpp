@@ -110,7 +110,8 @@ class Recorder {
   double total_ = 0.0;
 };
 
-// structure.h5 + structure.xdmf: the deformed mesh with displacement and velocity.
+// structure.h5 + structure.xdmf: the deformed mesh with displacement and velocity, the load the
+// fluid put on each node, and the element results.
 class MeshSnapshots {
  public:
   MeshSnapshots(const fem::Model& model, const std::string& dir)
@@ -124,7 +125,9 @@ class MeshSnapshots {
     for (const auto& e : mesh.quads) cells.insert(cells.end(), e.begin(), e.end());
     out_.set_connectivity(cells);
   }
-  void write(double t, const VectorXd& u, const VectorXd& v) {
+  // fluid: the fluid's nodal load (the consistent load of the received pressures, or the
+  // received nodal forces) in N per unit depth; none outside a coupled run.
+  void write(double t, const VectorXd& u, const VectorXd& v, const VectorXd* fluid = nullptr) {
     const int n = mesh_.nodes(), dpn = mesh_.dofs_per_node;
     field_.resize(n);
     out_.begin(t, n);
@@ -149,6 +152,7 @@ class MeshSnapshots {
     };
     vector("displacement", u);
     vector("velocity", v);
+    if (fluid) vector("fluid_force", *fluid);
     model_.element_results(u, first_, second_);
     if (mesh_.quads.empty()) {
       out_.write_cells("axial_force", first_);
@@ -254,7 +258,7 @@ class CoupledStructure final : public adapter::StructureSolver {
     if (taken_ % series_every_ == 0)
       recorder_.record(time, newmark_.displacement(), newmark_.velocity(), fx, fy);
     if (taken_ % snapshot_every_ == 0)
-      snapshots_.write(time, newmark_.displacement(), newmark_.velocity());
+      snapshots_.write(time, newmark_.displacement(), newmark_.velocity(), &fluid_);
     output_seconds_ += wall_seconds() - output_start;
   }
 
@@ -320,7 +324,10 @@ int fem_main(int argc, char** argv) {
   // rows and snapshot at its start belong to the first run.
   if (cl.restart_dir.empty()) {
     recorder.record(0.0, newmark.displacement(), newmark.velocity(), 0.0, 0.0);
-    snapshots.write(0.0, newmark.displacement(), newmark.velocity());
+    // A coupled run's snapshots all carry the fluid's load (none yet at t = 0).
+    const VectorXd no_load = VectorXd::Zero(mesh.dofs());
+    snapshots.write(0.0, newmark.displacement(), newmark.velocity(),
+                    analysis == "coupled" ? &no_load : nullptr);
   }
 
   if (analysis == "transient") {
