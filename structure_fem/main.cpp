@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <optional>
+#include <span>
 
 #include "common/case_loader.hpp"
 #include "common/checkpoint.hpp"
@@ -125,9 +126,16 @@ class MeshSnapshots {
     for (const auto& e : mesh.quads) cells.insert(cells.end(), e.begin(), e.end());
     out_.set_connectivity(cells);
   }
-  // fluid: the fluid's nodal load (the consistent load of the received pressures, or the
-  // received nodal forces) in N per unit depth; none outside a coupled run.
-  void write(double t, const VectorXd& u, const VectorXd& v, const VectorXd* fluid = nullptr) {
+  // The fluid's load in a coupled run: `fluid` per degree of freedom (the consistent load of the
+  // received pressures, or the received nodal forces), N per unit depth; `pressure` per
+  // interface point as received (empty for nodal forces), written per node as the mean of the
+  // points riding on it (a plate's node carries one on each face: their mean; 0 on dry nodes).
+  struct FluidLoad {
+    const VectorXd& nodal;
+    std::span<const double> pressure;
+  };
+  void write(double t, const VectorXd& u, const VectorXd& v,
+             const std::optional<FluidLoad>& fluid = std::nullopt) {
     const int n = mesh_.nodes(), dpn = mesh_.dofs_per_node;
     field_.resize(n);
     out_.begin(t, n);
@@ -152,7 +160,17 @@ class MeshSnapshots {
     };
     vector("displacement", u);
     vector("velocity", v);
-    if (fluid) vector("fluid_force", *fluid);
+    if (fluid) {
+      vector("fluid_force", fluid->nodal);
+      field_.assign(n, 0.0);
+      count_.assign(n, 0);
+      for (std::size_t p = 0; p < fluid->pressure.size(); ++p) {
+        field_[mesh_.interface[p]] += fluid->pressure[p];
+        ++count_[mesh_.interface[p]];
+      }
+      for (int i = 0; i < n; ++i) field_[i] = count_[i] ? field_[i] / count_[i] : 0.0;
+      out_.write("pressure", field_);
+    }
     model_.element_results(u, first_, second_);
     if (mesh_.quads.empty()) {
       out_.write_cells("axial_force", first_);
@@ -168,6 +186,7 @@ class MeshSnapshots {
   const fem::Mesh& mesh_;
   Snapshots out_;
   std::vector<double> field_, first_, second_, x_, y_;
+  std::vector<int> count_;
 };
 
 // The interface's characteristic point spacing: its mean wetted length per point.
@@ -222,7 +241,9 @@ class CoupledStructure final : public adapter::StructureSolver {
         series_every_(cfg.structure().series_every()),
         displacement_(2 * model.mesh().interface.size()),
         velocity_(displacement_.size()),
-        fluid_(Eigen::VectorXd::Zero(model.mesh().dofs())) {}
+        fluid_(Eigen::VectorXd::Zero(model.mesh().dofs())) {
+    pressure_.reserve(model.mesh().interface.size());
+  }
 
   double stable_dt() const override { return model_.stable_dt(); }
   void keep_step_start() override { newmark_.keep(start_); }
@@ -237,10 +258,13 @@ class CoupledStructure final : public adapter::StructureSolver {
     const double solve_start = wall_seconds();
     const VectorXd& u = newmark_.displacement();  // the load acts on the step's start
     fluid_.setZero();
-    if (l.kind == adapter::LoadKind::Pressure)
+    if (l.kind == adapter::LoadKind::Pressure) {
       model_.add_pressure_load(l.values, u, fluid_);
-    else
+      pressure_.assign(l.values.begin(), l.values.end());  // for the snapshots
+    } else {
       model_.add_point_forces(l.values, u, fluid_);
+      pressure_.clear();
+    }
     load_ = model_.gravity_load() + fluid_;
     for (unsigned s = 0; s < subcycles; ++s) newmark_.step(dt / subcycles, load_);
     solve_seconds_ += wall_seconds() - solve_start;
@@ -258,7 +282,8 @@ class CoupledStructure final : public adapter::StructureSolver {
     if (taken_ % series_every_ == 0)
       recorder_.record(time, newmark_.displacement(), newmark_.velocity(), fx, fy);
     if (taken_ % snapshot_every_ == 0)
-      snapshots_.write(time, newmark_.displacement(), newmark_.velocity(), &fluid_);
+      snapshots_.write(time, newmark_.displacement(), newmark_.velocity(),
+                       MeshSnapshots::FluidLoad{fluid_, pressure_});
     output_seconds_ += wall_seconds() - output_start;
   }
 
@@ -274,6 +299,7 @@ class CoupledStructure final : public adapter::StructureSolver {
   const unsigned long snapshot_every_, series_every_;
   std::vector<double> displacement_, velocity_;
   VectorXd fluid_, load_;
+  std::vector<double> pressure_;  // the last load's pressure per interface point
   fem::Newmark::State start_;
   unsigned long taken_ = 0, substeps_ = 0;
   double solve_seconds_ = 0.0, output_seconds_ = 0.0;
@@ -326,8 +352,11 @@ int fem_main(int argc, char** argv) {
     recorder.record(0.0, newmark.displacement(), newmark.velocity(), 0.0, 0.0);
     // A coupled run's snapshots all carry the fluid's load (none yet at t = 0).
     const VectorXd no_load = VectorXd::Zero(mesh.dofs());
+    const std::vector<double> no_pressure(mesh.interface.size(), 0.0);
     snapshots.write(0.0, newmark.displacement(), newmark.velocity(),
-                    analysis == "coupled" ? &no_load : nullptr);
+                    analysis == "coupled"
+                        ? std::optional<MeshSnapshots::FluidLoad>({no_load, no_pressure})
+                        : std::nullopt);
   }
 
   if (analysis == "transient") {

@@ -4,7 +4,8 @@
 # elements (quads), read by each of ParaView's XDMF readers and checked against the HDF5 data,
 # and one frame rendered (under Xvfb: Debian's ParaView renders through X). See paraview_check.py.
 # Then the interface arrays against the physics: unit outward normals on the fluid's interface
-# particles, and the structure's nodal fluid load summing to its series' fluid force.
+# particles, and the structure's nodal fluid load summing to its series' fluid force, with the
+# received nodal pressures non-negative and (on the ring) lumping to the same resultant.
 set -u
 build=$1
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -46,6 +47,18 @@ with h5py.File(out + "/structure.h5") as f:
         fx, fy = float(rows[t]["fx"]), float(rows[t]["fy"])
         scale = max(abs(fx), abs(fy))
         assert abs(total[0] - fx) <= 1e-9 * scale and abs(total[1] - fy) <= 1e-9 * scale, (t, total, fx, fy)
+        p = g["pressure"][:]
+        assert p.min() >= 0, (t, p.min())  # MPS pressures are clipped at 0; KFBI weights are positive
+        if "frame" in out and scale > 100:
+            # The ring's received pressures, lumped at its nodes (-sum p n A, n radial from the
+            # centroid, A = 2 pi R / nodes), against the consistent load's resultant: 1.9-3.3%
+            # apart where the load exceeds 100 N/m (the face lies t/2 outside the nodes, and
+            # the consistent load integrates along the segments); asserted within 5%.
+            x, y = g["x"][:], g["y"][:]
+            r = np.hypot(x - x.mean(), y - y.mean())
+            area = 2 * np.pi * r.mean() / len(x)
+            lumped = -np.array([(p * (x - x.mean()) / r).sum(), (p * (y - y.mean()) / r).sum()]) * area
+            assert np.hypot(*(lumped - total[:2])) <= 0.05 * np.hypot(*total[:2]), (t, lumped, total)
         checked += 1
     assert checked >= 2, checked
 print(f"interface: {on.sum()} fluid interface normals, nodal fluid load = series force at {checked} snapshots")
