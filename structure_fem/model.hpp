@@ -52,6 +52,13 @@ class Model {
                        std::vector<double>& second) const;
   double length_scale() const { return length_scale_; }  // largest extent of the mesh
   double newton_tolerance() const { return f_.newton_tolerance(); }
+  // Newmark's gamma (Eq. 14) and the beta that goes with it, (gamma + 1/2)^2 / 4: unconditionally
+  // stable, with the family's strongest damping of the highest frequencies for that gamma
+  // (gamma = 1/2, beta = 1/4: the paper's average acceleration, no numerical damping).
+  double newmark_gamma() const { return f_.newmark_gamma(); }
+  double newmark_beta() const {
+    return 0.25 * (f_.newmark_gamma() + 0.5) * (f_.newmark_gamma() + 0.5);
+  }
   int newton_max_iterations() const { return f_.newton_max_iterations(); }
   int load_steps() const { return f_.load_steps(); }
 

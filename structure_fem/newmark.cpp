@@ -62,7 +62,7 @@ Eigen::VectorXd Newmark::expand(const Eigen::VectorXd& reduced) const {
 }
 
 void Newmark::step(double dt, const Eigen::VectorXd& load) {
-  constexpr double beta = 0.25, gamma = 0.5;
+  const double beta = model_.newmark_beta(), gamma = model_.newmark_gamma();
   const double a0 = 1.0 / (beta * dt * dt), a1 = gamma / (beta * dt), a2 = 1.0 / (beta * dt);
   const double a3 = 1.0 / (2.0 * beta) - 1.0, a4 = gamma / beta - 1.0,
                a5 = dt / 2.0 * (gamma / beta - 2.0);
@@ -101,7 +101,7 @@ void Newmark::step(double dt, const Eigen::VectorXd& load) {
 void Newmark::step_nonlinear(double dt, const Eigen::VectorXd& f) {
   // Eqs. 14-15 with the internal force f(y) in place of K y: Newton on the residual
   // r(y) = F - M a(y) - C v(y) - f(y), Jacobian K_t + a0 M + a1 C.
-  constexpr double beta = 0.25, gamma = 0.5;
+  const double beta = model_.newmark_beta(), gamma = model_.newmark_gamma();
   const double a0 = 1.0 / (beta * dt * dt), a1 = gamma / (beta * dt), a2 = 1.0 / (beta * dt);
   const double a3 = 1.0 / (2.0 * beta) - 1.0, a6 = dt * (1.0 - gamma), a7 = gamma * dt;
   Eigen::VectorXd y = y_, a, v, internal;

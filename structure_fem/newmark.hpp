@@ -1,7 +1,7 @@
 #pragma once
-// Newmark's average-acceleration scheme (beta = 1/4, gamma = 1/2; Eqs. 14-19) on the free
-// degrees of freedom. The effective stiffness of Eq. 17 is factorized by CHOLMOD once per step
-// size and reused.
+// Newmark's scheme (Eqs. 14-19; average acceleration, beta = 1/4 and gamma = 1/2, unless the
+// case sets fem.newmark_gamma) on the free degrees of freedom. The effective stiffness of
+// Eq. 17 is factorized by CHOLMOD once per step size and reused.
 #include <Eigen/CholmodSupport>
 #include <memory>
 

@@ -191,6 +191,51 @@ TEST(Newmark, RayleighDampingGivesTheTargetDecay) {
   EXPECT_NEAR(measured, zeta, 0.02 * zeta);
 }
 
+// The spectral radius of Newmark's amplification matrix for an undamped oscillator at
+// Omega = omega dt (state x, v dt, a dt^2), with beta = (gamma + 1/2)^2 / 4.
+double newmark_spectral_radius(double gamma, double omega_dt) {
+  const double beta = 0.25 * (gamma + 0.5) * (gamma + 0.5), w2 = omega_dt * omega_dt;
+  Eigen::Matrix3d amplification;
+  for (int i = 0; i < 3; ++i) {
+    const Eigen::Vector3d s = Eigen::Vector3d::Unit(i);
+    const double a1 = -w2 * (s[0] + s[1] + (0.5 - beta) * s[2]) / (1.0 + beta * w2);
+    amplification.col(i) << s[0] + s[1] + (0.5 - beta) * s[2] + beta * a1,
+        s[1] + (1.0 - gamma) * s[2] + gamma * a1, a1;
+  }
+  return amplification.eigenvalues().cwiseAbs().maxCoeff();
+}
+
+TEST(Newmark, GammaAboveOneHalfDampsAsTheAmplificationMatrixSays) {
+  // The limit of high frequencies: rho = (3/2 - gamma) / (gamma + 1/2), 1 at the paper's 1/2.
+  EXPECT_NEAR(newmark_spectral_radius(0.5, 1e4), 1.0, 1e-9);
+  EXPECT_NEAR(newmark_spectral_radius(0.6, 1e4), 0.9 / 1.1, 1e-6);
+  // The cantilever under a tip load applied at once from rest swings about its static
+  // deflection, nearly in its first mode: at 400 steps a period its swing decays by
+  // rho(2 pi / 400)^400 a period (0.99508 for gamma = 0.6; the higher modes it carries are
+  // damped far faster: gone by the fifth cycle), measured over the seven cycles after it
+  // (0.995040 a period against 0.995078: the decrement within 0.8%, asserted within 5%).
+  config::Case c = cantilever(FemStructure::FRAME, 20, 1);
+  const fem::Modes modes = fem::natural_modes(fem::Model(c), 1);
+  c.mutable_structure()->mutable_fem()->set_newmark_gamma(0.6);
+  const fem::Model model(c);
+  const double period = 1.0 / modes.frequencies[0], dt = period / 400.0;
+  const double rest = tip_deflection(model, fem::solve_static(model, tip_load(model, -kP)));
+  fem::Newmark nm(model);
+  std::vector<double> peaks;
+  double prev = 0.0, prev2 = 0.0;
+  for (int i = 0; i < 5200; ++i) {
+    nm.step(dt, tip_load(model, -kP));
+    const double y = rest - tip_deflection(model, nm.displacement());  // swing past the rest
+    if (i > 2 && prev > prev2 && prev > y && prev > 0) peaks.push_back(prev);
+    prev2 = prev;
+    prev = y;
+  }
+  ASSERT_GE(peaks.size(), 12u);
+  const double measured = std::pow(peaks[11] / peaks[4], 1.0 / 7.0);
+  const double theory = std::pow(newmark_spectral_radius(0.6, 2 * std::numbers::pi / 400.0), 400);
+  EXPECT_NEAR(1.0 - measured, 1.0 - theory, 0.05 * (1.0 - theory)) << measured << " " << theory;
+}
+
 TEST(StableStep, MatchesTheDilatationalWaveSpeed) {
   const fem::Model model(shell(FemStructure::FRAME, 1e9));
   const double cs = std::sqrt(1e9 * (1 - 0.34) / (7000 * (1 + 0.34) * (1 - 2 * 0.34)));
