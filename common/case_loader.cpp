@@ -170,6 +170,12 @@ void check_rectangle(const Checker& c, const Section& rect) {
 void check_fluid(const Checker& c, const Section& fluid, bool coupled) {
   c.require(fluid, "density");
   c.require(fluid, "l0");
+  const auto& given = static_cast<const config::Fluid&>(*fluid.msg);
+  if (given.has_divergence_relaxation() && given.divergence_relaxation_time() > 0)
+    c.fail(Checker::line_of(
+               fluid, fluid.msg->GetDescriptor()->FindFieldByName("divergence_relaxation"), -1),
+           fluid.path + ".divergence_relaxation",
+           "and fluid.divergence_relaxation_time are two ways of setting one relaxation; give one");
   for (int i = 0; i < c.count(fluid, "probes"); ++i) {
     const Section probe = c.element(fluid, "probes", i);
     c.require(probe, "name");

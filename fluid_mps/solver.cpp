@@ -229,9 +229,12 @@ void Solver::assemble_ppe(double dt) {
   ppe_.val.resize(ppe_.row[rows]);
 
   // Eq. 6 (negated, so that the matrix is positive definite) and the mixed source of Eq. 8, its
-  // divergence part relaxed by fluid.divergence_relaxation.
+  // divergence part relaxed by fluid.divergence_relaxation (per step) or over
+  // fluid.divergence_relaxation_time (per unit time).
   const double lap_coef = 2.0 * kDim / (model_.n0_lap * model_.lambda);
-  const double rho = f.density(), gamma = f.gamma(), alpha = f.divergence_relaxation();
+  const double tau = f.divergence_relaxation_time();
+  const double rho = f.density(), gamma = f.gamma(),
+               alpha = tau > 0 ? std::min(1.0, dt / tau) : f.divergence_relaxation();
 #pragma omp parallel for schedule(static)
   for (std::int32_t row = 0; row < rows; ++row) {
     const std::size_t i = particle_of_row_[row];

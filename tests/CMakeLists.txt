@@ -52,6 +52,7 @@ mpsfem_test(test_mps_operators LABEL unit SOURCES fluid_mps/test_operators.cpp)
 mpsfem_test(test_pressure_solver LABEL unit SOURCES fluid_mps/test_pressure_solver.cpp)
 mpsfem_test(test_mps_body LABEL unit SOURCES fluid_mps/test_body.cpp)
 mpsfem_test(test_repeat_step LABEL unit THREADS 2 SOURCES fluid_mps/test_repeat_step.cpp)
+mpsfem_test(test_relaxation LABEL unit SOURCES fluid_mps/test_relaxation.cpp)
 mpsfem_test(test_fem LABEL unit SOURCES structure_fem/test_fem.cpp)
 # The committed case reference is the one the build generates from proto/case.proto.
 add_test(NAME case_reference_is_current
