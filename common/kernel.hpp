@@ -8,4 +8,10 @@ inline double kernel_weight(double r, double re) {
   return r < re ? re / (0.85 * r + 0.15 * re) - 1.0 : 0.0;
 }
 
+// dW/dr of Eq. 3's kernel for r < re, else 0.
+inline double kernel_slope(double r, double re) {
+  const double q = 0.85 * r + 0.15 * re;
+  return r < re ? -0.85 * re / (q * q) : 0.0;
+}
+
 }  // namespace mpsfem

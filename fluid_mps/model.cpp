@@ -20,6 +20,7 @@ Model lattice_model(const config::Fluid& fluid) {
       const double x = i * m.l0, y = j * m.l0, r = std::hypot(x, y);
       const double w_small = kernel_weight(r, m.re_small), w_lap = kernel_weight(r, m.re_lap);
       m.n0_small += w_small;
+      m.rate_norm -= kernel_slope(r, m.re_small) * r;
       m.n0_lap += w_lap;
       lambda_num += w_lap * r * r;
       if (j <= 0) fy_half += y / r * w_small;  // the lattice below and beside a surface particle

@@ -9,6 +9,7 @@ struct Model {
   double n0_small;              // Eq. 9 on the full lattice, radius re_small
   double n0_lap;                // the same with the Laplacian's radius
   double lambda;                // Eq. 7
+  double rate_norm;             // sum of -W'(r) r on the lattice (radius re_small)
   double f0;                    // |F| of Eq. 11 for a particle on a flat free surface
 };
 

@@ -67,6 +67,22 @@ inline double velocity_divergence(const Particles& ps, const NeighborList& nl, s
   return kDim / n0 * div;
 }
 
+// The velocity divergence from the rate of the number density, after Khayyer & Gotoh 2009's
+// higher-order source: Dn_i/Dt = sum W'(r) (r_ij . u_ij) / r is the time derivative of Eq. 9
+// itself, so that the source and the density it corrects are one operator; scaled by
+// -D / rate_norm (rate_norm = sum -W'(r) r on the lattice) so that a linear field's divergence
+// is exact there, as Eq. 5's is (unscaled, -Dn/Dt / n0 is 1.34 times it at re = 2.1 l0).
+inline double number_density_rate_divergence(const Particles& ps, const NeighborList& nl,
+                                             std::size_t i, double re, double rate_norm) {
+  double rate = 0.0;
+  for_each_within(ps, nl, i, re, [&](std::int32_t j, const Vec& dx, double r, double) {
+    double du_dx = 0.0;
+    for (int d = 0; d < kDim; ++d) du_dx += (ps.u[d][j] - ps.u[d][i]) * dx[d];
+    rate += kernel_slope(r, re) * du_dx / r;
+  });
+  return -kDim * rate / rate_norm;
+}
+
 // Eq. 6: 2D / (n0 lambda) sum (f_j - f_i) W.
 template <class Field>
 inline double laplacian(const Particles& ps, const NeighborList& nl, std::size_t i, double re,

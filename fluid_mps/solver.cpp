@@ -235,6 +235,7 @@ void Solver::assemble_ppe(double dt) {
   const double tau = f.divergence_relaxation_time();
   const double rho = f.density(), gamma = f.gamma(),
                alpha = tau > 0 ? std::min(1.0, dt / tau) : f.divergence_relaxation();
+  const bool number_density_rate = f.source_divergence() == config::Fluid::NUMBER_DENSITY_RATE;
 #pragma omp parallel for schedule(static)
   for (std::int32_t row = 0; row < rows; ++row) {
     const std::size_t i = particle_of_row_[row];
@@ -266,7 +267,10 @@ void Solver::assemble_ppe(double dt) {
       ppe_.col[b] = c;
       ppe_.val[b] = v;
     }
-    const double div = velocity_divergence(ps_, neighbors_, i, model_.re_small, model_.n0_small);
+    const double div =
+        number_density_rate
+            ? number_density_rate_divergence(ps_, neighbors_, i, model_.re_small, model_.rate_norm)
+            : velocity_divergence(ps_, neighbors_, i, model_.re_small, model_.n0_small);
     const double source = alpha * (1.0 - gamma) * rho / dt * div -
                           gamma * rho / (dt * dt) * (ps_.n[i] - model_.n0_small) / model_.n0_small;
     rhs_[row] = -source;

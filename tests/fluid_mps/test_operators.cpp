@@ -131,6 +131,33 @@ TEST(Operators, DivergenceOfALinearVelocityField) {
     l.ps.u[1][i] = -0.5 * l.ps.r[1][i];
   }
   EXPECT_NEAR(velocity_divergence(l.ps, l.nl, l.centre, m.re_small, m.n0_small), 1.5, 1e-10);
+  EXPECT_NEAR(number_density_rate_divergence(l.ps, l.nl, l.centre, m.re_small, m.rate_norm), 1.5,
+              1e-10);
+}
+
+// The rate form is the time derivative of Eq. 9: with the lattice moved by u over a short dt,
+// (n(t + dt) - n(t)) / dt -> Dn/Dt = -rate_norm / D times its divergence (a shear, which keeps
+// the lattice's density to first order, has none; a dilatation does).
+TEST(Operators, NumberDensityRateIsTheTimeDerivativeOfEq9) {
+  const Model m = lattice_model(fluid());
+  for (const double shear : {0.0, 1.0}) {
+    Lattice l = lattice(6, m.re_lap);
+    for (std::size_t i = 0; i < l.ps.size(); ++i) {  // u = (0.7 x + shear y, 0.2 y)
+      l.ps.u[0][i] = 0.7 * (l.ps.r[0][i] - 0.3) + shear * (l.ps.r[1][i] - 0.2);
+      l.ps.u[1][i] = 0.2 * (l.ps.r[1][i] - 0.2);
+    }
+    const double div =
+        number_density_rate_divergence(l.ps, l.nl, l.centre, m.re_small, m.rate_norm);
+    Vec f;
+    const double n_before = number_density(l.ps, l.nl, l.centre, m.re_small, m.n0_small, f);
+    const double dt = 1e-7;
+    for (std::size_t i = 0; i < l.ps.size(); ++i)
+      for (int d = 0; d < kDim; ++d) l.ps.r[d][i] += dt * l.ps.u[d][i];
+    const double rate =
+        (number_density(l.ps, l.nl, l.centre, m.re_small, m.n0_small, f) - n_before) / dt;
+    EXPECT_NEAR(rate, -m.rate_norm / kDim * div, 1e-5 * m.rate_norm) << "shear " << shear;
+    EXPECT_NEAR(div, 0.9, 1e-9) << "shear " << shear;
+  }
 }
 
 TEST(Operators, FullSupportHasLatticeDensityAndNoAsymmetry) {
