@@ -5,12 +5,7 @@
 # hydrostatic stand-in (where the body also rises at g, v = g t within 1%), the same with the
 # implicit scheme (the Python side's repeats), and fluid_mps's coarse water entry through the
 # slam (to 0.02 s).
-set -u
-build=$1
-root=$(cd "$(dirname "$0")/../.." && pwd)
-work=$(mktemp -d)
-export MPSFEM_BUILD_DIR=$build
-fail() { echo "FAIL: $*"; exit 1; }
+. "$(dirname "$0")/script_test.sh" "$1"
 pair() {  # pair NAME CASE: runs CASE with structure_rigid and with python_structure
   local name=$1 case=$2
   for solver in structure_rigid python_structure; do

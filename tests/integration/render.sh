@@ -4,12 +4,7 @@
 # frames.csv are the HDF5 snapshot's (exact), the structure drawn is the snapshot nearest in
 # time, every PNG has the same size, and the MP4 and the GIF hold one frame per PNG (ffprobe).
 # A folder without fluid results is refused naming the file.
-set -u
-build=$1
-root=$(cd "$(dirname "$0")/../.." && pwd)
-work=$(mktemp -d)
-export MPSFEM_BUILD_DIR=$build
-fail() { echo "FAIL: $*"; exit 1; }
+. "$(dirname "$0")/script_test.sh" "$1"
 sed -e 's/^end_time: .*/end_time: 0.008/' -e 's/snapshot_every: 50/snapshot_every: 4/' \
   "$root/cases/water_entry_elastic_e1_frame_coarse.case" >"$work/shell.case"
 "$root/scripts/run" "$work/shell.case" --output "$work/run" --no-build >"$work/run.txt" 2>&1 ||

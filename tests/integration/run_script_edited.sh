@@ -5,12 +5,7 @@
 # (syntax errors, a lost monitor; seen in a real run). A file replaced by a new one (git) was
 # safe already: bash keeps the old one open. A copy of scripts/run runs the held stand-in for
 # 3 s; its file is rewritten in place while it runs.
-set -u
-build=$1
-root=$(cd "$(dirname "$0")/../.." && pwd)
-work=$(mktemp -d)
-export MPSFEM_BUILD_DIR=$build
-fail() { echo "FAIL: $*"; exit 1; }
+. "$(dirname "$0")/script_test.sh" "$1"
 mkdir -p "$work/scripts"
 cp "$root/scripts/run" "$work/scripts/run"
 sed -e 's/^end_time: .*/end_time: 3/' "$root/tests/cases/standin_held.case" >"$work/held.case"

@@ -3,12 +3,7 @@
 # looked up in the build's bin/ and then on PATH; a solver given as a path is run as it is; a
 # solver found nowhere stops the run before anything starts, naming it. Each run is the exact
 # hydrostatic stand-in (archimedes_standin, 0.1 s), whose body rises at g: v = g t.
-set -u
-build=$1
-root=$(cd "$(dirname "$0")/../.." && pwd)
-work=$(mktemp -d)
-export MPSFEM_BUILD_DIR=$build
-fail() { echo "FAIL: $*"; exit 1; }
+. "$(dirname "$0")/script_test.sh" "$1"
 rises_at_g() {  # rises_at_g OUTPUT: the last row's vy is g t within 1%
   /usr/bin/python3 - "$1/structure_series.csv" <<'PY' || fail "$1: the body does not rise at g"
 import csv, sys
