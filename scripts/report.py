@@ -188,6 +188,34 @@ def water_entry_section(data, entry, to):
     return lines
 
 
+def front_statistics(T, Z, pts):
+    """The surge front against the experiment's points (T < 3): the raw relative RMS; the front
+    speed dZ/dT over 1.5 < T < 3 (least squares) of the run and of the experiment; and the RMS
+    after the best shift of the experiment's time axis (the run compared at T_exp - shift), with
+    that shift: a late release of the experiment's gate shows as a positive shift."""
+    def at(t):
+        if t <= T[0]:
+            return Z[0]
+        k = next((i for i, x in enumerate(T) if x >= t), len(T) - 1)
+        a = (t - T[k - 1]) / (T[k] - T[k - 1]) if T[k] > T[k - 1] else 0.0
+        return Z[k - 1] + a * (Z[k] - Z[k - 1])
+
+    def rms(shift):
+        used = [(t, z) for t, z in pts if t < 3.0 and 0.0 <= t - shift <= T[-1]]
+        return math.sqrt(sum(((at(t - shift) - z) / z) ** 2 for t, z in used) / len(used))
+
+    def slope(ts, zs):
+        mt, mz = sum(ts) / len(ts), sum(zs) / len(zs)
+        return sum((t - mt) * (z - mz) for t, z in zip(ts, zs)) / sum((t - mt) ** 2 for t in ts)
+
+    run = [(t, z) for t, z in zip(T, Z) if 1.5 < t < 3.0]
+    exp = [(t, z) for t, z in pts if 1.5 <= t <= 3.1]
+    shifts = [k / 1000 for k in range(-500, 501)]
+    best = min(shifts, key=rms)
+    return {"rms": rms(0.0), "speed": slope(*zip(*run)), "speed_exp": slope(*zip(*exp)),
+            "shift": best, "rms_shifted": rms(best)}
+
+
 def case_name(run):
     path = os.path.join(run, "input.case")
     if os.path.exists(path):
@@ -422,6 +450,7 @@ def main(argv):
         L = 0.146
         for n, s in fronts.items():
             ax.plot([t * math.sqrt(2 * 9.81 / L) for t in s["t"]], [x / L for x in s["front_x"]], label=n)
+        pts = []
         if os.path.exists(ref):
             with open(ref) as f:
                 pts = [tuple(map(float, l.split(","))) for l in f if l[0].isdigit()]
@@ -429,6 +458,17 @@ def main(argv):
         ax.set_xlim(0, 3.2)
         finish(fig, ax, os.path.join(to, "surge_front.png"), "T = t sqrt(2 g / L)", "Z = x / L")
         lines += ["## Dam-break surge front", "", "![surge front](surge_front.png)", ""]
+        if pts:
+            lines += ["| run | RMS (T < 3) | dZ/dT over 1.5 < T < 3 | experiment's | best shift of the "
+                      "experiment's T | RMS after it |", "|---|---|---|---|---|---|"]
+            for n, s in fronts.items():
+                T = [t * math.sqrt(2 * 9.81 / L) for t in s["t"]]
+                if T[-1] < 2.99:  # not run to T = 3
+                    continue
+                st = front_statistics(T, [x / L for x in s["front_x"]], pts)
+                lines.append(f"| {n} | {100 * st['rms']:.2f}% | {st['speed']:.3f} | "
+                             f"{st['speed_exp']:.3f} | {st['shift']:+.3f} | {100 * st['rms_shifted']:.2f}% |")
+            lines.append("")
 
     gates = {n: s for n, s in entry_all(data).items() if "tip_dx" in s}
     if gates:
