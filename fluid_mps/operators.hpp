@@ -83,6 +83,26 @@ inline double number_density_rate_divergence(const Particles& ps, const Neighbor
   return -kDim * rate / rate_norm;
 }
 
+// Xu, Stansby & Laurence 2009's shifting direction sum (rbar / r)^2 (r_i - r_j) / r over the
+// support (rbar: the mean neighbour distance): zero on a regular lattice, pointing away from
+// crowded neighbours (a particle moved off its site is pushed back).
+inline Vec shifting_direction(const Particles& ps, const NeighborList& nl, std::size_t i,
+                              double re) {
+  double rbar = 0.0;
+  int count = 0;
+  for_each_within(ps, nl, i, re, [&](std::int32_t, const Vec&, double r, double) {
+    rbar += r;
+    ++count;
+  });
+  Vec R{};
+  if (count == 0) return R;
+  rbar /= count;
+  for_each_within(ps, nl, i, re, [&](std::int32_t, const Vec& dx, double r, double) {
+    for (int d = 0; d < kDim; ++d) R[d] -= rbar * rbar / (r * r * r) * dx[d];  // dx = r_j - r_i
+  });
+  return R;
+}
+
 // Eq. 6: 2D / (n0 lambda) sum (f_j - f_i) W.
 template <class Field>
 inline double laplacian(const Particles& ps, const NeighborList& nl, std::size_t i, double re,

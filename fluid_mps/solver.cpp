@@ -536,11 +536,29 @@ void Solver::step(double dt) {
   double t5 = wall_seconds();
   ghost_pressure();
   correct(dt);
+  shift(dt);
   time_ += dt;
   ++steps_;
   check_health();
   double t6 = wall_seconds();
   times_ = {t2 - t1, t4 - t3, t5 - t4, (t1 - t0) + (t3 - t2) + (t6 - t5)};
+}
+
+void Solver::shift(double dt) {
+  const double c = cfg_.fluid().particle_shifting();
+  if (c <= 0.0) return;
+  const double alpha = max_speed() * dt;  // Xu et al. 2009: alpha = u_max dt
+  const std::size_t n = ps_.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = ps_.first_fluid; i < n; ++i) {
+    for (int d = 0; d < kDim; ++d) scratch_[d][i] = 0.0;
+    if (ps_.surface[i]) continue;
+    const Vec R = shifting_direction(ps_, neighbors_, i, model_.re_small);
+    for (int d = 0; d < kDim; ++d) scratch_[d][i] = c * alpha * R[d];
+  }
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = ps_.first_fluid; i < n; ++i)
+    for (int d = 0; d < kDim; ++d) ps_.r[d][i] += scratch_[d][i];
 }
 
 void Solver::interface_pressure(std::span<double> out) const {

@@ -79,6 +79,7 @@ class Solver {
   void solve_ppe();
   void ghost_pressure();
   void correct(double dt);
+  void shift(double dt);
   void reorder_fluid();
   // Removes the fluid beyond fluid.outflow_x and the spray that flew out over a wall.
   void drain();
