@@ -553,7 +553,18 @@ void Solver::shift(double dt) {
   for (std::size_t i = ps_.first_fluid; i < n; ++i) {
     for (int d = 0; d < kDim; ++d) scratch_[d][i] = 0.0;
     if (ps_.surface[i]) continue;
-    const Vec R = shifting_direction(ps_, neighbors_, i, model_.re_small);
+    Vec R = shifting_direction(ps_, neighbors_, i, model_.re_small);
+    // Near the free surface (a support a quarter as lopsided as a surface particle's, Eq. 11's
+    // asymmetry) only the part of the shift along the surface is kept (Lind et al. 2012), so
+    // that particles are not pushed up into the surface.
+    Vec F;
+    number_density(ps_, neighbors_, i, model_.re_small, model_.n0_small, F);
+    double f2 = 0.0, along = 0.0;
+    for (int d = 0; d < kDim; ++d) f2 += F[d] * F[d];
+    if (f2 > 0.0625 * model_.f0 * model_.f0) {
+      for (int d = 0; d < kDim; ++d) along += R[d] * F[d];
+      for (int d = 0; d < kDim; ++d) R[d] -= along / f2 * F[d];
+    }
     for (int d = 0; d < kDim; ++d) scratch_[d][i] = c * alpha * R[d];
   }
 #pragma omp parallel for schedule(static)
