@@ -127,7 +127,7 @@ class Checker {
         std::string why;
         if (fd->cpp_type() == pb::FieldDescriptor::CPPTYPE_DOUBLE && !std::isfinite(v))
           why = "must be a finite number";
-        else if (const std::optional<Interval> range = schema_range(*fd);
+        else if (const std::optional<Interval>& range = schema_range(*fd);
                  range && !range->contains(v))
           why = range->requirement();
         if (!why.empty()) {

@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <mutex>
 #include <stdexcept>
+#include <unordered_map>
 
 #include "options.pb.h"
 
@@ -35,7 +37,9 @@ std::optional<Interval> parse_interval(std::string_view text) {
   return r;
 }
 
-std::optional<Interval> schema_range(const google::protobuf::FieldDescriptor& field) {
+namespace {
+
+std::optional<Interval> parse_schema_range(const google::protobuf::FieldDescriptor& field) {
   if (!field.options().HasExtension(config::range)) return std::nullopt;
   const std::string& text = field.options().GetExtension(config::range);
   std::optional<Interval> r = parse_interval(text);
@@ -43,6 +47,19 @@ std::optional<Interval> schema_range(const google::protobuf::FieldDescriptor& fi
     throw std::logic_error("case schema: " + field.full_name() + " has range \"" + text +
                            "\", not an interval");
   return r;
+}
+
+}  // namespace
+
+const std::optional<Interval>& schema_range(const google::protobuf::FieldDescriptor& field) {
+  // Parsed once per field: the loader asks for every value a case gives (and the fuzzer for
+  // millions of cases).
+  static std::mutex mutex;
+  static std::unordered_map<const google::protobuf::FieldDescriptor*, std::optional<Interval>>
+      parsed;
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (const auto it = parsed.find(&field); it != parsed.end()) return it->second;
+  return parsed.emplace(&field, parse_schema_range(field)).first->second;
 }
 
 std::string schema_unit(const google::protobuf::FieldDescriptor& field) {

@@ -27,9 +27,9 @@ struct Interval {
 // Null for text that is not an interval with lo <= hi.
 std::optional<Interval> parse_interval(std::string_view text);
 
-// The field's (range) option; null when it has none. Throws std::logic_error for an option
-// that is not an interval (a schema error, caught by the tests).
-std::optional<Interval> schema_range(const google::protobuf::FieldDescriptor& field);
+// The field's (range) option, parsed once per field; null when it has none. Throws
+// std::logic_error for an option that is not an interval (a schema error, caught by the tests).
+const std::optional<Interval>& schema_range(const google::protobuf::FieldDescriptor& field);
 
 // The field's (unit) option, empty when it has none.
 std::string schema_unit(const google::protobuf::FieldDescriptor& field);

@@ -96,7 +96,7 @@ void section(const pb::Descriptor& d, const pb::Descriptor& generated, std::ostr
     const pb::FieldDescriptor& f = *d.field(i);
     // Units and ranges from the compiled-in schema, whose options the program knows.
     const pb::FieldDescriptor& g = *generated.FindFieldByName(f.name());
-    const std::optional<mpsfem::Interval> range = mpsfem::schema_range(g);
+    const std::optional<mpsfem::Interval>& range = mpsfem::schema_range(g);
     std::string meaning = comment(f);
     if (const pb::OneofDescriptor* o = f.real_containing_oneof())
       meaning = "one of `" + o->name() + "`: " + meaning;
