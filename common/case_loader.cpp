@@ -170,8 +170,8 @@ void check_rectangle(const Checker& c, const Section& rect) {
 void check_fluid(const Checker& c, const Section& fluid, bool coupled) {
   c.require(fluid, "density");
   c.require(fluid, "l0");
-  const auto& given = static_cast<const config::Fluid&>(*fluid.msg);
-  if (given.has_divergence_relaxation() && given.divergence_relaxation_time() > 0)
+  const auto& f = static_cast<const config::Fluid&>(*fluid.msg);
+  if (f.has_divergence_relaxation() && f.divergence_relaxation_time() > 0)
     c.fail(Checker::line_of(
                fluid, fluid.msg->GetDescriptor()->FindFieldByName("divergence_relaxation"), -1),
            fluid.path + ".divergence_relaxation",
@@ -186,7 +186,6 @@ void check_fluid(const Checker& c, const Section& fluid, bool coupled) {
     c.require(gauge, "name");
     c.require(gauge, "x");
   }
-  const auto& f = static_cast<const config::Fluid&>(*fluid.msg);
   if (!coupled || f.has_tank()) check_rectangle(c, c.child(fluid, "tank", true));
   if (f.outflow_x() != 0.0 && f.has_tank() &&
       !(f.outflow_x() > f.tank().lower().x() && f.outflow_x() < f.tank().upper().x()))

@@ -25,8 +25,7 @@ template <class Element>
 std::string comment(const Element& e) {
   pb::SourceLocation loc;
   if (!e.GetSourceLocation(&loc)) return "";
-  std::string text = loc.leading_comments + " " + loc.trailing_comments, line;
-  std::istringstream in(text);
+  std::istringstream in(loc.leading_comments + " " + loc.trailing_comments);
   std::string word, out;
   while (in >> word) out += (out.empty() ? "" : " ") + word;
   // A table cell: the pipe would end it.
