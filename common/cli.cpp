@@ -68,7 +68,7 @@ CommandLine parse_command_line(int argc, char** argv, const ProgramInfo& info) {
   std::error_code ec;
   std::filesystem::create_directories(cl.output_dir, ec);
   if (ec) throw UserError("cannot create output folder " + cl.output_dir + ": " + ec.message());
-  reserve_output_space(cl.output_dir, info.name);
+  reserve_log_space();
   return cl;
 }
 

@@ -1,5 +1,8 @@
 #include "common/snapshots.hpp"
 
+#include <unistd.h>
+
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <filesystem>
@@ -27,8 +30,12 @@ bool write_dataset(hid_t where, const std::string& name, hid_t type, const void*
 }  // namespace
 
 Snapshots::Snapshots(const std::string& h5_path, std::string topology, int nodes_per_cell)
-    : h5_path_(h5_path), topology_(std::move(topology)), nodes_per_cell_(nodes_per_cell) {
-  xdmf_path_ = std::filesystem::path(h5_path).replace_extension(".xdmf").string();
+    : h5_path_(h5_path),
+      xdmf_path_(std::filesystem::path(h5_path).replace_extension(".xdmf").string()),
+      topology_(std::move(topology)),
+      nodes_per_cell_(nodes_per_cell),
+      tail_(h5_path),
+      xdmf_tail_(xdmf_path_ + ".tmp") {
   file_ = H5Fcreate(h5_path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (file_ < 0) write_failed(h5_path, 0.0, errno);
   const hid_t group = H5Gcreate2(file_, "snapshots", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
@@ -42,14 +49,18 @@ Snapshots::~Snapshots() {
   } catch (const UserError&) {  // already reported by the write that failed first
   }
   if (file_ >= 0) H5Fclose(file_);
+  xdmf_tail_.release();
+  std::error_code ignored;
+  std::filesystem::remove(xdmf_path_ + ".tmp", ignored);  // the room kept for one more
 }
 
-// A failed write drops the snapshot it belongs to and closes the file (with the reserve's
-// space) at the last complete one, which the XDMF lists.
+// A failed write drops the snapshot it belongs to and closes the file (in the tail's blocks) at
+// the last complete one, which the XDMF lists.
 void Snapshots::check(bool ok, const std::string& path) {
-  if (ok) return;
-  const int error = errno;
-  release_output_space();
+  if (!ok) fail(path, errno);
+}
+
+void Snapshots::fail(const std::string& path, int error) {
   if (group_ >= 0) {
     H5Gclose(group_);
     group_ = -1;
@@ -61,8 +72,24 @@ void Snapshots::check(bool ok, const std::string& path) {
   write_failed(path, time_, error);
 }
 
+// Room on disk for the next `bytes` of HDF5 data and what HDF5 adds to index them, and for the
+// XDMF with one entry more, or the file closes here.
+void Snapshots::keep_room(std::size_t bytes) {
+  if (const int error = tail_.keep(static_cast<off_t>(bytes) + 65536)) fail(h5_path_, error);
+  const auto xdmf = static_cast<off_t>(xdmf_bytes_ + xdmf_bytes_ / 8 + 8192);
+  if (const int error = xdmf_tail_.keep(xdmf)) fail(xdmf_path_, error);
+}
+
+std::size_t Snapshots::file_size() const {
+  std::error_code ec;
+  const std::uintmax_t bytes = std::filesystem::file_size(h5_path_, ec);
+  return ec ? 0 : static_cast<std::size_t>(bytes);
+}
+
 void Snapshots::set_connectivity(std::span<const int> cells) {
   cells_ = cells.size() / nodes_per_cell_;
+  if (file_ < 0) return;
+  keep_room(cells.size() * sizeof(int));
   check(file_ >= 0 &&
             write_dataset(file_, "connectivity", H5T_NATIVE_INT, cells.data(), cells.size()),
         h5_path_);
@@ -71,6 +98,8 @@ void Snapshots::set_connectivity(std::span<const int> cells) {
 void Snapshots::begin(double time, std::size_t points) {
   if (file_ < 0) return;  // closed after a failed write: the run is stopping
   time_ = time;
+  keep_room(points * bytes_per_point_);
+  size_before_ = file_size();
   char name[32];
   std::snprintf(name, sizeof name, "%06zu", entries_.size());
   const std::string group = std::string("/snapshots/") + name;
@@ -135,13 +164,19 @@ void Snapshots::end() {
   check(H5Fflush(file_, H5F_SCOPE_GLOBAL) >= 0, h5_path_);
   H5Gclose(group_);
   group_ = -1;
+  const std::size_t points = std::max<std::size_t>(entries_.back().points, 1);
+  const std::size_t grown = file_size() - std::min(file_size(), size_before_);
+  bytes_per_point_ = std::max(bytes_per_point_, grown / points + 1);
   write_xdmf();
+  keep_room(points * bytes_per_point_);  // a full disk stops the run here, this snapshot whole
 }
 
-// Written beside and renamed over the last one: the XDMF on disk is always whole.
+// Written beside (into the blocks kept for it: "r+" does not give them back as "w" would) and
+// renamed over the last one: the XDMF on disk is always whole.
 void Snapshots::write_xdmf() {
   const std::string tmp = xdmf_path_ + ".tmp";
-  std::FILE* f = std::fopen(tmp.c_str(), "w");
+  std::FILE* f = std::fopen(tmp.c_str(), "r+");
+  if (!f) f = std::fopen(tmp.c_str(), "w");
   if (!f) write_failed(xdmf_path_, time_, errno);
   const std::string h5 = std::filesystem::path(h5_path_).filename().string();
   std::fprintf(f,
@@ -191,14 +226,18 @@ void Snapshots::write_xdmf() {
     std::fprintf(f, "</Grid>\n");
   }
   std::fprintf(f, "</Grid>\n</Domain>\n</Xdmf>\n");
-  const bool written = !std::ferror(f) && std::fflush(f) == 0;
+  const long bytes = std::ftell(f);
+  const bool written = !std::ferror(f) && std::fflush(f) == 0 && ::ftruncate(fileno(f), bytes) == 0;
   const int error = errno;
   std::fclose(f);
   if (!written) {
     std::filesystem::remove(tmp);
+    xdmf_tail_.release();
     write_failed(xdmf_path_, time_, error);
   }
   std::filesystem::rename(tmp, xdmf_path_);
+  xdmf_tail_.release();  // of the file now named xdmf_path_; the next tmp gets its own
+  xdmf_bytes_ = static_cast<std::size_t>(bytes);
 }
 
 }  // namespace mpsfem

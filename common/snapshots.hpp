@@ -5,13 +5,16 @@
 // on the X_Y form), vectors are 3-component arrays. Points are a Polyvertex cloud (particles, a
 // cell each: /snapshots/NNNNNN/cells) or, when a connectivity is given, cells of one type (FEM
 // meshes). Each snapshot is flushed when closed,
-// and the XDMF rewritten whole: a process killed at any step leaves both readable. A write that
-// fails (a full disk) drops the snapshot under way, closes the file and throws UserError.
+// and the XDMF rewritten whole: a process killed at any step leaves both readable. The file keeps
+// room on disk for its next snapshot; a write that fails, or room that cannot be kept (a full
+// disk), drops the snapshot under way, closes the file and throws UserError.
 #include <hdf5.h>
 
 #include <span>
 #include <string>
 #include <vector>
+
+#include "common/output_space.hpp"
 
 namespace mpsfem {
 
@@ -41,6 +44,9 @@ class Snapshots {
  private:
   void write_xdmf();
   void check(bool ok, const std::string& path);
+  [[noreturn]] void fail(const std::string& path, int error);
+  void keep_room(std::size_t bytes);
+  std::size_t file_size() const;
 
   struct Entry {
     double time;
@@ -58,6 +64,11 @@ class Snapshots {
   std::vector<int> point_index_;       // 0 .. N - 1: a point cloud's cells, one point each
   std::vector<double> vector_buffer_;  // N x 3 workspace of write_vector
   double time_ = 0.0;                  // of the snapshot under way, for messages
+  FileTail tail_;                      // of the HDF5 file, destroyed after it is closed
+  FileTail xdmf_tail_;                 // of the next XDMF, written beside the last one
+  std::size_t xdmf_bytes_ = 0;         // of the last XDMF
+  std::size_t bytes_per_point_ = 24 * sizeof(double);  // the largest snapshot's, a bound first
+  std::size_t size_before_ = 0;                        // of the file, before the snapshot
   std::vector<Entry> entries_;
 };
 

@@ -11,11 +11,17 @@
 
 namespace mpsfem {
 
+namespace {
+// Chunks of 1024 rows (8 KiB: little space taken by a short run, few index entries in a long one).
+constexpr hsize_t kChunkRows = 1024;
+}  // namespace
+
 TimeSeries::TimeSeries(const std::string& csv_path, const std::string& h5_path,
                        std::vector<std::string> columns, int flush_every)
     : columns_(std::move(columns)),
       csv_path_(csv_path),
       h5_path_(h5_path),
+      tail_(h5_path),
       flush_every_(flush_every) {
   csv_ = std::fopen(csv_path.c_str(), "w");
   if (!csv_) write_failed(csv_path, 0.0, errno);
@@ -27,10 +33,9 @@ TimeSeries::TimeSeries(const std::string& csv_path, const std::string& h5_path,
   file_ = H5Fcreate(h5_path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (file_ < 0) write_failed(h5_path, 0.0, errno);
   const hid_t group = H5Gcreate2(file_, "series", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  // Chunks of 1024 rows (8 KiB: little space taken by a short run, few index entries in a long
-  // one) and no chunk cache: rows are written once and never read back, so memory stays flat
-  // however long the run (HDF5 caches 1 MiB per dataset by default).
-  const hsize_t initial = 0, unlimited = H5S_UNLIMITED, chunk = 1024;
+  // No chunk cache: rows are written once and never read back, so memory stays flat however
+  // long the run (HDF5 caches 1 MiB per dataset by default).
+  const hsize_t initial = 0, unlimited = H5S_UNLIMITED, chunk = kChunkRows;
   const hid_t space = H5Screate_simple(1, &initial, &unlimited);
   const hid_t props = H5Pcreate(H5P_DATASET_CREATE);
   H5Pset_chunk(props, 1, &chunk);
@@ -47,6 +52,26 @@ TimeSeries::TimeSeries(const std::string& csv_path, const std::string& h5_path,
   H5Sclose(space);
   H5Gclose(group);
   if (!created || H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0) write_failed(h5_path, 0.0, errno);
+  keep_room_for_a_block();
+}
+
+// A block of rows reaches into one chunk more of each column than it fills, plus index nodes.
+void TimeSeries::keep_room_for_a_block() {
+  const off_t chunks = (flush_every_ + kChunkRows - 1) / kChunkRows + 1;
+  const off_t bytes = static_cast<off_t>(columns_.size()) * chunks * kChunkRows * sizeof(double);
+  if (const int error = tail_.keep(bytes + 32768)) close_hdf5(error);
+}
+
+// Closes the HDF5 file at its last complete block (the tail's blocks hold what closing writes).
+void TimeSeries::close_hdf5(int error) {
+  for (hid_t d : datasets_) {
+    H5Dset_extent(d, &rows_written_);
+    H5Dclose(d);
+  }
+  datasets_.clear();
+  H5Fclose(file_);
+  file_ = -1;
+  write_failed(h5_path_, last_time_, error);
 }
 
 TimeSeries::~TimeSeries() {
@@ -123,21 +148,9 @@ void TimeSeries::flush_hdf5() {
     H5Sclose(file_space);
   }
   pending_.clear();
-  if (ok && H5Fflush(file_, H5F_SCOPE_GLOBAL) >= 0) {
-    rows_written_ = total;
-    return;
-  }
-  // Closed at once, with the reserve's space, at its last complete block.
-  const int error = errno;
-  release_output_space();
-  for (hid_t d : datasets_) {
-    H5Dset_extent(d, &rows_written_);
-    H5Dclose(d);
-  }
-  datasets_.clear();
-  H5Fclose(file_);
-  file_ = -1;
-  write_failed(h5_path_, last_time_, error);
+  if (!(ok && H5Fflush(file_, H5F_SCOPE_GLOBAL) >= 0)) close_hdf5(errno);
+  rows_written_ = total;
+  keep_room_for_a_block();
 }
 
 }  // namespace mpsfem

@@ -15,7 +15,6 @@
 #include "common/cli.hpp"
 #include "common/error.hpp"
 #include "common/interrupt.hpp"
-#include "common/output_space.hpp"
 #include "coupler/scheme/coupling_scheme.hpp"
 
 namespace {
@@ -151,7 +150,7 @@ int coupler_main(int argc, char** argv) {
     std::fprintf(stderr, "coupler: profile: %s\n", scheme->profile().c_str());
     session.close();
   } catch (const transport::PeerFailure& e) {
-    session.shutdown(e.what(), true);  // the PeerFailure released this process's disk reserve
+    session.shutdown(e.what(), true);
     const std::string role = transport::role_name(e.role);
     const std::string who =
         session.joined(e.role)
@@ -160,7 +159,6 @@ int coupler_main(int argc, char** argv) {
     verdict.write("failed", who, role, e.what());
     throw;
   } catch (const std::exception& e) {
-    release_output_space();
     session.shutdown(e.what(), true);
     verdict.write(interrupted() ? "interrupted" : "failed", interrupted() ? "" : "coupler",
                   "coupler", e.what());

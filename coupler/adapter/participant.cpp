@@ -9,7 +9,6 @@
 #include "common/clock.hpp"
 #include "common/error.hpp"
 #include "common/interrupt.hpp"
-#include "common/output_space.hpp"
 #include "coupler/transport/link.hpp"
 
 namespace mpsfem::adapter {
@@ -138,18 +137,14 @@ wire::Envelope& Participant::Impl::receive(wire::Envelope::BodyCase kind, double
       std::lock_guard lock(link_mutex);
       got = link.receive(in, std::chrono::milliseconds(10));
     }
-    // The run is ending: this process's disk reserve is for closing its results whole.
     if (!got) {
-      if (std::chrono::duration<double>(Clock::now() - last).count() > timeout) {
-        release_output_space();
+      if (std::chrono::duration<double>(Clock::now() - last).count() > timeout)
         throw UserError("the coupler has been silent for more than " + seconds_text(timeout) +
                         "; it is gone or the endpoint is wrong");
-      }
       continue;
     }
     last = Clock::now();
     if (in.has_heartbeat()) continue;
-    if (in.has_error() || in.has_shutdown()) release_output_space();
     if (in.has_error()) throw UserError("the coupler reports: " + in.error().message());
     if (in.has_shutdown()) throw UserError("the coupler shut down: " + in.shutdown().reason());
     if (in.protocol_version() != transport::kProtocolVersion)

@@ -7,17 +7,13 @@
 #include <string>
 
 #include "common/error.hpp"
-#include "common/output_space.hpp"
 #include "coupler/transport/link.hpp"
 #include "coupler/transport/timing.hpp"
 
 namespace mpsfem::transport {
 
 struct PeerFailure : UserError {
-  // The run is ending: the coupler's disk reserve is for closing its results whole.
-  PeerFailure(wire::Role who, const std::string& what) : UserError(what), role(who) {
-    release_output_space();
-  }
+  PeerFailure(wire::Role who, const std::string& what) : UserError(what), role(who) {}
   wire::Role role;
 };
 
