@@ -58,16 +58,14 @@ int main(int argc, char** argv) {
         solver.step(solver.stable_dt());
         wall += mpsfem::wall_seconds() - start;
         const mps::StepTimes& t = solver.times();
-        sum.neighbors += t.neighbors;
-        sum.assembly += t.assembly;
-        sum.solve += t.solve;
-        sum.rest += t.rest;
+        sum += t;
         iterations += solver.ppe_stats().iterations;
       }
       const double per = 1e6 / (fluid * measured);
       std::printf("| %.0f | %d | %.2f | %.2f | %.2f | %.2f | %.2f | %.0f |\n", fluid, threads,
-                  wall * per, sum.neighbors * per, sum.assembly * per, sum.solve * per,
-                  sum.rest * per, iterations / measured);
+                  wall * per, sum.neighbors * per, sum.assembly * per,
+                  (sum.setup + sum.solve) * per,
+                  (sum.surface + sum.reorder + sum.rest) * per, iterations / measured);
       std::fflush(stdout);
     }
   }

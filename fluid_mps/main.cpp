@@ -166,12 +166,13 @@ int fluid_main(int argc, char** argv) {
       }
     }
     if (solver.steps() % snapshot_every != 0) output.snapshot(solver);
+    const mps::StepTimes& spent = coupled.spent();
     std::fprintf(stderr,
-                 "fluid_mps: profile: %.1f s wall over %lu steps: neighbours %.1f, PPE assembly "
-                 "%.1f, PPE solve %.1f, rest of the step %.1f, output %.1f, waiting for the "
-                 "coupler %.1f s\n",
-                 wall_seconds() - started, solver.steps(), coupled.spent().neighbors,
-                 coupled.spent().assembly, coupled.spent().solve, coupled.spent().rest,
+                 "fluid_mps: profile: %.1f s wall over %lu steps: neighbours %.1f, surface %.1f, "
+                 "PPE assembly %.1f, PPE set-up %.1f, PPE solve %.1f, reorder %.1f, rest of the "
+                 "step %.1f, output %.1f, waiting for the coupler %.1f s\n",
+                 wall_seconds() - started, solver.steps(), spent.neighbors, spent.surface,
+                 spent.assembly, spent.setup, spent.solve, spent.reorder, spent.rest,
                  output_seconds, participant ? participant->waiting_seconds() : 0.0);
   } catch (const std::exception& e) {
     if (participant) participant->fail(e.what());

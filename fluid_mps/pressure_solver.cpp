@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/clock.hpp"
 #include "fluid_mps/amg.hpp"
 
 namespace mpsfem::mps {
@@ -157,7 +158,9 @@ SolveStats PressureSolver::solve(const CsrMatrix& a, const std::vector<double>& 
     stats.converged = true;
     return stats;
   }
+  const double start = wall_seconds();
   factorize(a);
+  stats.setup_seconds = wall_seconds() - start;
   r_.resize(n);
   z_.resize(n);
   p_.resize(n);

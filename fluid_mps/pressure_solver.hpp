@@ -43,6 +43,7 @@ struct SolveStats {
   int iterations = 0;
   double residual = 0.0;  // ||b - A x|| / ||b||
   bool converged = false;
+  double setup_seconds = 0.0;  // wall time of the preconditioner's set-up
 };
 
 class PressureSolver {

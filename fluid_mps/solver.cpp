@@ -520,10 +520,15 @@ void Solver::step(double dt) {
     start_.neighbors = neighbors_;
     start_.neighbors_built = neighbors_built_;
   }
-  if (steps_ % cfg_.fluid().reorder_every() == 0) drain();
+  const bool reorder = steps_ % cfg_.fluid().reorder_every() == 0;
+  double reordering = wall_seconds();
+  if (reorder) drain();
+  reordering = wall_seconds() - reordering;
   explicit_step(dt);
-  if (steps_ % cfg_.fluid().reorder_every() == 0) reorder_fluid();
   double t1 = wall_seconds();
+  if (reorder) reorder_fluid();
+  reordering += wall_seconds() - t1;
+  t1 = wall_seconds();
   neighbors_.build(ps_);
   neighbors_built_ = true;
   double t2 = wall_seconds();
@@ -541,7 +546,9 @@ void Solver::step(double dt) {
   ++steps_;
   check_health();
   double t6 = wall_seconds();
-  times_ = {t2 - t1, t4 - t3, t5 - t4, (t1 - t0) + (t3 - t2) + (t6 - t5)};
+  const double setup = stats_.setup_seconds;
+  times_ = {t2 - t1, t3 - t2, t4 - t3, setup, t5 - t4 - setup, reordering,
+            (t1 - t0) - reordering + (t6 - t5)};
 }
 
 void Solver::shift(double dt) {

@@ -14,12 +14,19 @@
 
 namespace mpsfem::mps {
 
-struct StepTimes {  // wall seconds of the last step, by phase
-  double neighbors = 0, assembly = 0, solve = 0, rest = 0;
+// Wall seconds of the last step, by phase (they add up to the step): the neighbour lists;
+// collisions, number density and the free-surface test; the PPE's assembly; its
+// preconditioner's set-up; the conjugate-gradient iterations; the fluid's reordering by cell
+// and the outflow; the rest (explicit step, pressure gradient, shifting, checks).
+struct StepTimes {
+  double neighbors = 0, surface = 0, assembly = 0, setup = 0, solve = 0, reorder = 0, rest = 0;
   StepTimes& operator+=(const StepTimes& o) {
     neighbors += o.neighbors;
+    surface += o.surface;
     assembly += o.assembly;
+    setup += o.setup;
     solve += o.solve;
+    reorder += o.reorder;
     rest += o.rest;
     return *this;
   }
