@@ -32,38 +32,50 @@ void residual(const CsrMatrix& a, const std::vector<double>& x, const std::vecto
 
 // A graph Laplacian of the kept pairs plus the same Dirichlet part as A: symmetric positive
 // definite, and spectrally equivalent to A, so it preconditions A's conjugate gradients at a
-// fifth of the memory traffic per sweep. A row that would keep no diagonal keeps A's.
+// fifth of the memory traffic per sweep. A row that would keep no diagonal keeps A's. Rows in
+// parallel, in two passes (count, then fill): the test |a_ij| < kDrop sqrt(a_ii a_jj) reads
+// |a_ij| s_i s_j < kDrop with s = 1 / sqrt(a_ii), one multiplication per entry.
 void Amg::sparsify(const CsrMatrix& a, CsrMatrix& kept) {
-  const std::size_t n = a.rows();
+  const auto n = static_cast<std::int64_t>(a.rows());
   diagonal_.resize(n);
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::int64_t k = a.row[i]; k < a.row[i + 1]; ++k)
-      if (a.col[k] == static_cast<std::int32_t>(i)) diagonal_[i] = a.val[k];
+  scale_.resize(n);
   kept.row.resize(n + 1);
-  kept.col.resize(a.col.size());
-  kept.val.resize(a.val.size());
-  std::int64_t m = 0;
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    for (std::int64_t k = a.row[i]; k < a.row[i + 1]; ++k)
+      if (a.col[k] == i) diagonal_[i] = a.val[k];
+    scale_[i] = 1.0 / std::sqrt(diagonal_[i]);
+  }
+  auto dropped = [&](std::int64_t i, std::int64_t k) {
+    const std::int32_t j = a.col[k];
+    return j != i && std::fabs(a.val[k]) * scale_[i] * scale_[j] < kDrop;
+  };
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    std::int64_t count = 0;
+    for (std::int64_t k = a.row[i]; k < a.row[i + 1]; ++k) count += !dropped(i, k);
+    kept.row[i + 1] = count;
+  }
   kept.row[0] = 0;
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::int64_t i = 0; i < n; ++i) kept.row[i + 1] += kept.row[i];
+  kept.col.resize(kept.row[n]);
+  kept.val.resize(kept.row[n]);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
     double lumped = 0.0;
-    std::int64_t diagonal = -1;
+    std::int64_t m = kept.row[i], diagonal = -1;
     for (std::int64_t k = a.row[i]; k < a.row[i + 1]; ++k) {
-      const std::int32_t j = a.col[k];
-      if (j == static_cast<std::int32_t>(i)) {
-        diagonal = m;
-      } else if (std::fabs(a.val[k]) < kDrop * std::sqrt(diagonal_[i] * diagonal_[j])) {
+      if (dropped(i, k)) {
         lumped += a.val[k];
         continue;
       }
-      kept.col[m] = j;
+      if (a.col[k] == i) diagonal = m;
+      kept.col[m] = a.col[k];
       kept.val[m++] = a.val[k];
     }
     const double d = kept.val[diagonal] + lumped;
     kept.val[diagonal] = dominant_diagonal(d > 1e-12 * diagonal_[i] ? d : diagonal_[i]);
-    kept.row[i + 1] = m;
   }
-  kept.col.resize(m);
-  kept.val.resize(m);
 }
 
 void Amg::setup(const CsrMatrix& a) {
@@ -76,6 +88,7 @@ void Amg::setup(const CsrMatrix& a) {
     Level& fine = levels_[used_ - 1];
     const std::size_t n = fine.a.rows();
     fine.inverse_diagonal.resize(n);
+#pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
       for (std::int64_t k = fine.a.row[i]; k < fine.a.row[i + 1]; ++k)
         if (fine.a.col[k] == static_cast<std::int32_t>(i))

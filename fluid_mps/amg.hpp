@@ -36,7 +36,7 @@ class Amg {
   std::vector<std::int32_t> marker_;
   std::vector<std::int32_t> members_, member_start_, cursor_;  // fine rows by aggregate
   std::vector<double> row_max_;
-  std::vector<double> diagonal_;
+  std::vector<double> diagonal_, scale_;  // a_ii and 1 / sqrt(a_ii) of the PPE
 };
 
 }  // namespace mpsfem::mps

@@ -1,5 +1,7 @@
 #include "fluid_mps/neighbors.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -37,9 +39,12 @@ void NeighborList::build(const Particles& ps) {
   for (std::size_t i = 0; i < n; ++i)
     cell_particles_[count_[particle_cell_[i]]++] = static_cast<std::int32_t>(i);
 
-  // Two passes over the 3x3 cell blocks: count, then fill the contiguous list.
+  // One pass over the 3x3 cell blocks: each thread lists the neighbours of its block of
+  // particles in its own buffer, which goes into the contiguous list once the offsets are known
+  // (the same list, in the same order, as counting first and filling after).
   offset_.resize(n + 1);
   count_.resize(n);
+  thread_index_.resize(static_cast<std::size_t>(omp_get_max_threads()));
   auto visit = [&](std::size_t i, auto&& emit) {
     const int c = particle_cell_[i], cx = c % nx_, cy = c / nx_;
     for (int jy = std::max(cy - 1, 0); jy <= std::min(cy + 1, ny_ - 1); ++jy)
@@ -53,20 +58,26 @@ void NeighborList::build(const Particles& ps) {
         }
       }
   };
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    int c = 0;
-    visit(i, [&](std::int32_t) { ++c; });
-    count_[i] = c;
-  }
-  offset_[0] = 0;
-  for (std::size_t i = 0; i < n; ++i) offset_[i + 1] = offset_[i] + count_[i];
-  if (index_.size() < static_cast<std::size_t>(offset_[n]))
-    index_.resize(offset_[n] + offset_[n] / 8);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::int32_t* out = index_.data() + offset_[i];
-    visit(i, [&](std::int32_t j) { *out++ = j; });
+#pragma omp parallel
+  {
+    const std::size_t t = omp_get_thread_num(), nt = omp_get_num_threads();
+    const std::size_t lo = n * t / nt, hi = n * (t + 1) / nt;
+    std::vector<std::int32_t>& mine = thread_index_[t];
+    mine.clear();
+    for (std::size_t i = lo; i < hi; ++i) {
+      const std::size_t before = mine.size();
+      visit(i, [&](std::int32_t j) { mine.push_back(j); });
+      count_[i] = static_cast<std::int32_t>(mine.size() - before);
+    }
+#pragma omp barrier
+#pragma omp single
+    {
+      offset_[0] = 0;
+      for (std::size_t i = 0; i < n; ++i) offset_[i + 1] = offset_[i] + count_[i];
+      if (index_.size() < static_cast<std::size_t>(offset_[n]))
+        index_.resize(offset_[n] + offset_[n] / 8);
+    }
+    std::copy(mine.begin(), mine.end(), index_.begin() + offset_[lo]);
   }
 }
 

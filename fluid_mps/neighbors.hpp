@@ -53,6 +53,7 @@ class NeighborList {
   std::vector<std::int64_t> offset_;
   std::vector<std::int32_t> index_;
   std::vector<std::int32_t> count_;
+  std::vector<std::vector<std::int32_t>> thread_index_;  // per thread: its particles' lists
 };
 
 }  // namespace mpsfem::mps

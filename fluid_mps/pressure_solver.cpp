@@ -76,6 +76,7 @@ void PressureSolver::factorize(const CsrMatrix& a) {
   const std::size_t n = a.rows();
   inverse_diagonal_.resize(n);
   diagonal_.resize(n);
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i)
     for (std::int64_t k = a.row[i]; k < a.row[i + 1]; ++k)
       if (a.col[k] == static_cast<std::int32_t>(i)) {
