@@ -4,9 +4,11 @@
 // microseconds per particle per step, the phases (they add up to the step), mean and largest
 // PPE iteration count, and the peak resident memory per fluid particle; then, on stderr, the
 // same cost by tenth of the run, to show where it departs from the start.
-// Usage: bench_mps_run [CASE] [FLUID_PARTICLES] [END_TIME]
+// Usage: bench_mps_run [CASE] [FLUID_PARTICLES] [END_TIME] [OVERRIDES]
 //   (default: cases/dam_break.case at its own l0, to the case's end_time; the dam break to
-//   T = t sqrt(2g/L) = 3 of Koshizuka & Oka is END_TIME 0.2589)
+//   T = t sqrt(2g/L) = 3 of Koshizuka & Oka is END_TIME 0.2589; OVERRIDES, case fields in the
+//   case file's text format, e.g. 'fluid { gradient_form: PAIR_SUM_ABOVE_MINIMUM }')
+#include <google/protobuf/text_format.h>
 #include <omp.h>
 #include <sys/resource.h>
 
@@ -33,6 +35,10 @@ int main(int argc, char** argv) {
     cfg.mutable_fluid()->set_l0(std::sqrt(area / std::atof(argv[2])));
   }
   const double end = argc > 3 ? std::atof(argv[3]) : cfg.end_time();
+  if (argc > 4 && !google::protobuf::TextFormat::MergeFromString(argv[4], &cfg)) {
+    std::fprintf(stderr, "bench_mps_run: cannot read the overrides '%s'\n", argv[4]);
+    return 1;
+  }
   mps::Solver solver(cfg, mps::build_scene(cfg, file));
   const double fluid =
       static_cast<double>(solver.particles().size() - solver.particles().first_fluid);
