@@ -64,8 +64,8 @@ int main(int argc, char** argv) {
       const double per = 1e6 / (fluid * measured);
       std::printf("| %.0f | %d | %.2f | %.2f | %.2f | %.2f | %.2f | %.0f |\n", fluid, threads,
                   wall * per, sum.neighbors * per, sum.assembly * per,
-                  (sum.setup + sum.solve) * per,
-                  (sum.surface + sum.reorder + sum.rest) * per, iterations / measured);
+                  (sum.setup + sum.solve) * per, (sum.surface + sum.reorder + sum.rest) * per,
+                  iterations / measured);
       std::fflush(stdout);
     }
   }

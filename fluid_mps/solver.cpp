@@ -546,9 +546,13 @@ void Solver::step(double dt) {
   ++steps_;
   check_health();
   double t6 = wall_seconds();
-  const double setup = stats_.setup_seconds;
-  times_ = {t2 - t1, t3 - t2, t4 - t3, setup, t5 - t4 - setup, reordering,
-            (t1 - t0) - reordering + (t6 - t5)};
+  times_.neighbors = t2 - t1;
+  times_.surface = t3 - t2;
+  times_.assembly = t4 - t3;
+  times_.setup = stats_.setup_seconds;
+  times_.solve = t5 - t4 - stats_.setup_seconds;
+  times_.reorder = reordering;
+  times_.rest = (t1 - t0) - reordering + (t6 - t5);
 }
 
 void Solver::shift(double dt) {
