@@ -165,7 +165,8 @@ void Snapshots::end() {
   H5Gclose(group_);
   group_ = -1;
   const std::size_t points = std::max<std::size_t>(entries_.back().points, 1);
-  const std::size_t grown = file_size() - std::min(file_size(), size_before_);
+  const std::size_t size = file_size();
+  const std::size_t grown = size > size_before_ ? size - size_before_ : 0;
   bytes_per_point_ = std::max(bytes_per_point_, grown / points + 1);
   write_xdmf();
   keep_room(points * bytes_per_point_);  // a full disk stops the run here, this snapshot whole
