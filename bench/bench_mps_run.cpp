@@ -49,8 +49,8 @@ int main(int argc, char** argv) {
   int tenth = 1;
   std::fprintf(stderr,
                "| t (s) | steps | dt (s) | us/particle/step | neighbours | PPE assembly | PPE "
-               "set-up | PPE solve | PPE iterations |\n");
-  std::fprintf(stderr, "|---|---|---|---|---|---|---|---|---|\n");
+               "set-up | PPE solve | PPE iterations | neighbours per particle |\n");
+  std::fprintf(stderr, "|---|---|---|---|---|---|---|---|---|---|\n");
   while (solver.time() < end * (1.0 - 1e-9)) {
     const double dt = std::min(solver.stable_dt(), end - solver.time());
     const double start = wall_seconds();
@@ -66,10 +66,13 @@ int main(int argc, char** argv) {
     ++window_steps;
     if (solver.time() >= end * tenth / 10.0 * (1.0 - 1e-9)) {
       const double w = 1e6 / (fluid * static_cast<double>(window_steps));
-      std::fprintf(stderr, "| %.4f | %lu | %.2e | %.2f | %.2f | %.2f | %.2f | %.2f | %.1f |\n",
+      const double listed = static_cast<double>(solver.neighbors().offsets().back());
+      std::fprintf(stderr,
+                   "| %.4f | %lu | %.2e | %.2f | %.2f | %.2f | %.2f | %.2f | %.1f | %.1f |\n",
                    solver.time(), window_steps, dt, window_wall * w, window.neighbors * w,
                    window.assembly * w, window.setup * w, window.solve * w,
-                   window_iterations / static_cast<double>(window_steps));
+                   window_iterations / static_cast<double>(window_steps),
+                   listed / static_cast<double>(solver.particles().size()));
       window = {};
       window_wall = window_iterations = 0.0;
       window_steps = 0;

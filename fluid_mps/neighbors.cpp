@@ -40,34 +40,40 @@ void NeighborList::build(const Particles& ps) {
     cell_particles_[count_[particle_cell_[i]]++] = static_cast<std::int32_t>(i);
 
   // One pass over the 3x3 cell blocks: each thread lists the neighbours of its block of
-  // particles in its own buffer, which goes into the contiguous list once the offsets are known
-  // (the same list, in the same order, as counting first and filling after).
+  // particles in its own buffer, which goes into the contiguous list once the offsets are known.
+  // The three cells of a block's row are one range of cell_particles_. Every candidate is
+  // written and the count moves on only for a neighbour: no branch on the distance, whose
+  // outcome is random once the flow has lost the lattice (a mispredicted branch a candidate
+  // doubled the search's cost over a violent run).
   offset_.resize(n + 1);
   count_.resize(n);
   thread_index_.resize(static_cast<std::size_t>(omp_get_max_threads()));
-  auto visit = [&](std::size_t i, auto&& emit) {
-    const int c = particle_cell_[i], cx = c % nx_, cy = c / nx_;
-    for (int jy = std::max(cy - 1, 0); jy <= std::min(cy + 1, ny_ - 1); ++jy)
-      for (int jx = std::max(cx - 1, 0); jx <= std::min(cx + 1, nx_ - 1); ++jx) {
-        const int cell = jy * nx_ + jx;
-        for (int k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
-          const std::int32_t j = cell_particles_[k];
-          if (j == static_cast<std::int32_t>(i)) continue;
-          const double dx = x[j] - x[i], dy = y[j] - y[i];
-          if (dx * dx + dy * dy < radius2_) emit(j);
-        }
-      }
-  };
 #pragma omp parallel
   {
     const std::size_t t = omp_get_thread_num(), nt = omp_get_num_threads();
     const std::size_t lo = n * t / nt, hi = n * (t + 1) / nt;
     std::vector<std::int32_t>& mine = thread_index_[t];
-    mine.clear();
+    std::size_t used = 0;
     for (std::size_t i = lo; i < hi; ++i) {
-      const std::size_t before = mine.size();
-      visit(i, [&](std::int32_t j) { mine.push_back(j); });
-      count_[i] = static_cast<std::int32_t>(mine.size() - before);
+      const int c = particle_cell_[i], cx = c % nx_, cy = c / nx_;
+      const int x0 = std::max(cx - 1, 0), x1 = std::min(cx + 1, nx_ - 1);
+      const int y0 = std::max(cy - 1, 0), y1 = std::min(cy + 1, ny_ - 1);
+      std::size_t candidates = 0;
+      for (int jy = y0; jy <= y1; ++jy)
+        candidates += cell_start_[jy * nx_ + x1 + 1] - cell_start_[jy * nx_ + x0];
+      if (mine.size() < used + candidates) mine.resize(2 * (used + candidates));
+      std::int32_t* out = mine.data() + used;
+      std::size_t found = 0;
+      const auto self = static_cast<std::int32_t>(i);
+      for (int jy = y0; jy <= y1; ++jy)
+        for (int k = cell_start_[jy * nx_ + x0]; k < cell_start_[jy * nx_ + x1 + 1]; ++k) {
+          const std::int32_t j = cell_particles_[k];
+          const double dx = x[j] - x[i], dy = y[j] - y[i];
+          out[found] = j;
+          found += static_cast<std::size_t>((dx * dx + dy * dy < radius2_) & (j != self));
+        }
+      count_[i] = static_cast<std::int32_t>(found);
+      used += found;
     }
 #pragma omp barrier
 #pragma omp single
@@ -77,7 +83,8 @@ void NeighborList::build(const Particles& ps) {
       if (index_.size() < static_cast<std::size_t>(offset_[n]))
         index_.resize(offset_[n] + offset_[n] / 8);
     }
-    std::copy(mine.begin(), mine.end(), index_.begin() + offset_[lo]);
+    std::copy(mine.begin(), mine.begin() + static_cast<std::ptrdiff_t>(used),
+              index_.begin() + offset_[lo]);
   }
 }
 
