@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <string>
 
 #include "common/case_loader.hpp"
@@ -24,7 +25,9 @@
 
 using namespace mpsfem;
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   const std::string file =
       argc > 1 ? argv[1] : std::string(MPSFEM_SOURCE_DIR) + "/cases/dam_break.case";
   config::Case cfg = load_case(file);
@@ -91,4 +94,16 @@ int main(int argc, char** argv) {
       sum.rest * per, iterations / steps, most,
       1024.0 * static_cast<double>(usage.ru_maxrss) / fluid);
   return 0;
+}
+
+}  // namespace
+
+// A failed run (a particle leaving the tank, a PPE that does not converge) is one line and exit 1.
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_mps_run: %s\n", e.what());
+    return 1;
+  }
 }
