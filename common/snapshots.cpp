@@ -32,10 +32,11 @@ bool write_dataset(hid_t where, const std::string& name, hid_t type, const void*
 Snapshots::Snapshots(const std::string& h5_path, std::string topology, int nodes_per_cell)
     : h5_path_(h5_path),
       xdmf_path_(std::filesystem::path(h5_path).replace_extension(".xdmf").string()),
+      xdmf_tmp_(xdmf_path_ + ".tmp"),
       topology_(std::move(topology)),
       nodes_per_cell_(nodes_per_cell),
       tail_(h5_path),
-      xdmf_tail_(xdmf_path_ + ".tmp") {
+      xdmf_tail_(xdmf_tmp_) {
   file_ = H5Fcreate(h5_path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (file_ < 0) write_failed(h5_path, 0.0, errno);
   const hid_t group = H5Gcreate2(file_, "snapshots", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
@@ -51,7 +52,7 @@ Snapshots::~Snapshots() {
   if (file_ >= 0) H5Fclose(file_);
   xdmf_tail_.release();
   std::error_code ignored;
-  std::filesystem::remove(xdmf_path_ + ".tmp", ignored);  // the room kept for one more
+  std::filesystem::remove(xdmf_tmp_, ignored);  // the room kept for one more
 }
 
 // A failed write drops the snapshot it belongs to and closes the file (in the tail's blocks) at
@@ -90,9 +91,7 @@ void Snapshots::set_connectivity(std::span<const int> cells) {
   cells_ = cells.size() / nodes_per_cell_;
   if (file_ < 0) return;
   keep_room(cells.size() * sizeof(int));
-  check(file_ >= 0 &&
-            write_dataset(file_, "connectivity", H5T_NATIVE_INT, cells.data(), cells.size()),
-        h5_path_);
+  check(write_dataset(file_, "connectivity", H5T_NATIVE_INT, cells.data(), cells.size()), h5_path_);
 }
 
 void Snapshots::begin(double time, std::size_t points) {
@@ -175,7 +174,7 @@ void Snapshots::end() {
 // Written beside (into the blocks kept for it: "r+" does not give them back as "w" would) and
 // renamed over the last one: the XDMF on disk is always whole.
 void Snapshots::write_xdmf() {
-  const std::string tmp = xdmf_path_ + ".tmp";
+  const std::string& tmp = xdmf_tmp_;
   std::FILE* f = std::fopen(tmp.c_str(), "r+");
   if (!f) f = std::fopen(tmp.c_str(), "w");
   if (!f) write_failed(xdmf_path_, time_, errno);

@@ -56,7 +56,7 @@ class Snapshots {
     std::vector<std::string> vectors;
     std::vector<std::string> cell_fields;
   };
-  std::string h5_path_, xdmf_path_, topology_;
+  std::string h5_path_, xdmf_path_, xdmf_tmp_, topology_;  // xdmf_tmp_: the next XDMF
   int nodes_per_cell_;
   std::size_t cells_ = 0;
   hid_t file_ = -1, group_ = -1;
