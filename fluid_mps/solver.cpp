@@ -520,15 +520,16 @@ void Solver::step(double dt) {
     start_.neighbors = neighbors_;
     start_.neighbors_built = neighbors_built_;
   }
+  auto seconds_of = [](auto&& work) {
+    const double start = wall_seconds();
+    work();
+    return wall_seconds() - start;
+  };
   const bool reorder = steps_ % cfg_.fluid().reorder_every() == 0;
-  double reordering = wall_seconds();
-  if (reorder) drain();
-  reordering = wall_seconds() - reordering;
+  double reordering = reorder ? seconds_of([&] { drain(); }) : 0.0;
   explicit_step(dt);
+  if (reorder) reordering += seconds_of([&] { reorder_fluid(); });
   double t1 = wall_seconds();
-  if (reorder) reorder_fluid();
-  reordering += wall_seconds() - t1;
-  t1 = wall_seconds();
   neighbors_.build(ps_);
   neighbors_built_ = true;
   double t2 = wall_seconds();
