@@ -183,10 +183,11 @@ def water_entry_section(data, entry, to):
 
 
 def front_statistics(T, Z, pts):
-    """The surge front against the experiment's points (T < 3): the raw relative RMS; the front
-    speed dZ/dT over 1.5 < T < 3 (least squares) of the run and of the experiment; and the RMS
-    after the best shift of the experiment's time axis (the run compared at T_exp - shift), with
-    that shift: a late release of the experiment's gate shows as a positive shift."""
+    """The surge front against an experiment's points (T < 3): the raw relative RMS; the front
+    speed dZ/dT over 1.5 <= T <= 3.1 (least squares at the experiment's own instants, the run
+    interpolated there, so that both slopes weigh the same times); and the RMS after the best
+    shift of the experiment's time axis (the run compared at T_exp - shift), with that shift: a
+    late release of the experiment's gate shows as a positive shift."""
     def at(t):
         if t <= T[0]:
             return Z[0]
@@ -202,12 +203,36 @@ def front_statistics(T, Z, pts):
         mt, mz = sum(ts) / len(ts), sum(zs) / len(zs)
         return sum((t - mt) * (z - mz) for t, z in zip(ts, zs)) / sum((t - mt) ** 2 for t in ts)
 
-    run = [(t, z) for t, z in zip(T, Z) if 1.5 < t < 3.0]
-    exp = [(t, z) for t, z in pts if 1.5 <= t <= 3.1]
+    def reached(z):  # the run's first instant at Z = z
+        k = next(i for i, x in enumerate(Z) if x >= z)
+        return T[k - 1] + (z - Z[k - 1]) / (Z[k] - Z[k - 1]) * (T[k] - T[k - 1])
+
+    # How far the run is ahead in T at each of the experiment's points short of the far wall
+    # (Z = 4): one lead throughout is a later start of the experiment, a growing one a slower front.
+    leads = [t - reached(z) for t, z in pts if 1.0 < z < 3.85 and z < max(Z)]
+    late = [t for t, _ in pts if 1.5 <= t <= 3.1]
     shifts = [k / 1000 for k in range(-500, 501)]
     best = min(shifts, key=rms)
-    return {"rms": rms(0.0), "speed": slope(*zip(*run)), "speed_exp": slope(*zip(*exp)),
-            "shift": best, "rms_shifted": rms(best)}
+    return {"rms": rms(0.0), "speed": slope(late, [at(t) for t in late]),
+            "speed_exp": slope(late, [z for t, z in pts if 1.5 <= t <= 3.1]),
+            "shift": best, "rms_shifted": rms(best), "leads": leads}
+
+
+def surge_experiments():
+    """The dam-break front's experiments in docs/reference: name -> [(T, Z)], T = t sqrt(2 g / a),
+    Z = x / a (a the column's width; Martin & Moyce's file holds two widths)."""
+    ref = os.path.join(os.path.dirname(__file__), "..", "docs", "reference")
+    found = {}
+    path = os.path.join(ref, "dam_break_koshizuka_oka_1996.csv")
+    if os.path.exists(path):
+        with open(path) as f:
+            found["Koshizuka & Oka 1996"] = [tuple(map(float, l.split(","))) for l in f if l[0].isdigit()]
+    path = os.path.join(ref, "dam_break_martin_moyce_1952.csv")
+    if os.path.exists(path):
+        with open(path) as f:
+            for a, t, z in (l.split(",") for l in f if l[0].isdigit()):
+                found.setdefault(f"Martin & Moyce 1952, a = {a} in", []).append((float(t), float(z)))
+    return found
 
 
 def case_name(run):
@@ -479,30 +504,30 @@ def main(argv):
               if os.path.exists(os.path.join(r, "fluid_series.csv"))}
     fronts = {n: s for n, s in fronts.items() if "front_x" in s}
     if fronts:
-        ref = os.path.join(os.path.dirname(__file__), "..", "docs", "reference",
-                           "dam_break_koshizuka_oka_1996.csv")
+        experiments = surge_experiments()
         fig, ax = plt.subplots(figsize=(6, 4))
         L = 0.146
         for n, s in fronts.items():
             ax.plot([t * math.sqrt(2 * 9.81 / L) for t in s["t"]], [x / L for x in s["front_x"]], label=n)
-        pts = []
-        if os.path.exists(ref):
-            with open(ref) as f:
-                pts = [tuple(map(float, l.split(","))) for l in f if l[0].isdigit()]
-            ax.plot([p[0] for p in pts], [p[1] for p in pts], "ko", label="Koshizuka & Oka 1996")
+        for (name, pts), mark in zip(experiments.items(), ("ko", "ks", "k^")):
+            ax.plot([p[0] for p in pts], [p[1] for p in pts], mark, mfc="none", label=name)
         ax.set_xlim(0, 3.2)
+        ax.set_ylim(1, 4.2)
         finish(fig, ax, os.path.join(to, "surge_front.png"), "T = t sqrt(2 g / L)", "Z = x / L")
         lines += ["## Dam-break surge front", "", "![surge front](surge_front.png)", ""]
-        if pts:
-            lines += ["| run | RMS (T < 3) | dZ/dT over 1.5 < T < 3 | experiment's | best shift of the "
-                      "experiment's T | RMS after it |", "|---|---|---|---|---|---|"]
+        if experiments:
+            lines += ["| run | experiment | RMS (T < 3) | dZ/dT over 1.5 <= T <= 3.1, run | experiment's "
+                      "| best shift of the experiment's T | RMS after it | run's lead in T at its points (Z < 3.85) |",
+                      "|---|---|---|---|---|---|---|---|"]
             for n, s in fronts.items():
                 T = [t * math.sqrt(2 * 9.81 / L) for t in s["t"]]
                 if T[-1] < 2.99:  # not run to T = 3
                     continue
-                st = front_statistics(T, [x / L for x in s["front_x"]], pts)
-                lines.append(f"| {n} | {100 * st['rms']:.2f}% | {st['speed']:.3f} | "
-                             f"{st['speed_exp']:.3f} | {st['shift']:+.3f} | {100 * st['rms_shifted']:.2f}% |")
+                for name, pts in experiments.items():
+                    st = front_statistics(T, [x / L for x in s["front_x"]], pts)
+                    lines.append(f"| {n} | {name} | {100 * st['rms']:.2f}% | {st['speed']:.3f} | "
+                                 f"{st['speed_exp']:.3f} | {st['shift']:+.3f} | {100 * st['rms_shifted']:.2f}% | "
+                                 + " ".join(f"{x:+.2f}" for x in st["leads"]) + " |")
             lines.append("")
 
     beams = {n: s for n, s in entry_all(data).items() if "tip_dx" in s}

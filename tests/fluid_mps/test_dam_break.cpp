@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -14,13 +15,19 @@ namespace {
 
 using namespace mpsfem;
 
-std::vector<std::pair<double, double>> experiment() {
-  std::ifstream in(std::string(MPSFEM_SOURCE_DIR) +
-                   "/docs/reference/dam_break_koshizuka_oka_1996.csv");
+// (T, Z) points of an experiment in docs/reference: the file's rows, or for a file of several
+// columns widths (a leading column a_in) the rows of that width.
+std::vector<std::pair<double, double>> experiment(const std::string& name,
+                                                  const std::string& width = "") {
+  std::ifstream in(std::string(MPSFEM_SOURCE_DIR) + "/docs/reference/" + name);
   std::vector<std::pair<double, double>> data;
   std::string line;
   while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#' || line[0] == 'T') continue;
+    if (line.empty() || !std::isdigit(static_cast<unsigned char>(line[0]))) continue;
+    if (!width.empty()) {
+      if (line.compare(0, width.size() + 1, width + ",") != 0) continue;
+      line.erase(0, width.size() + 1);
+    }
     std::stringstream s(line);
     double t, z;
     char comma;
@@ -30,38 +37,72 @@ std::vector<std::pair<double, double>> experiment() {
   return data;
 }
 
-TEST(DamBreak, SurgeFrontFollowsTheExperiment) {
-  const auto data = experiment();
-  ASSERT_GE(data.size(), 8u) << "reference data not found beside the repository";
+// The coarse case's surge front to T = 3 as (T, Z), T = t sqrt(2 g / L), Z = x / L.
+std::vector<std::pair<double, double>> surge_front() {
   const std::string file = mpsfem::testing::case_path("dam_break_coarse");
   config::Case cfg = load_case(file);
   const double L = cfg.fluid().water(0).upper().x(), g = 9.81;
-  const double scale = std::sqrt(2.0 * g / L);  // T = t sqrt(2 g / L)
+  const double scale = std::sqrt(2.0 * g / L);
   cfg.set_end_time(3.0 / scale);
   mps::Solver solver(cfg, mps::build_scene(cfg, file));
   std::vector<std::pair<double, double>> front{{0.0, solver.front_x() / L}};
   mpsfem::testing::run_fluid(cfg, solver, [&](const mps::Solver& s) {
     front.emplace_back(s.time() * scale, s.front_x() / L);
   });
-  // Relative RMS error of Z over the experiment's points with T < 3, front interpolated in T.
+  return front;
+}
+
+// Relative RMS error of Z over the experiment's points with T < 3, the run read at T - shift
+// (interpolated): a positive shift is a later start of the experiment than of the run.
+double relative_rms(const std::vector<std::pair<double, double>>& front,
+                    const std::vector<std::pair<double, double>>& data, double shift) {
   double sum = 0.0;
   int count = 0;
   for (const auto& [T, Z] : data) {
-    if (T >= 3.0) continue;
-    auto hi = std::lower_bound(front.begin(), front.end(), std::make_pair(T, -1e9));
+    const double t = T - shift;
+    if (T >= 3.0 || t < 0.0 || t > front.back().first) continue;
+    auto hi = std::lower_bound(front.begin(), front.end(), std::make_pair(t, -1e9));
     auto lo = hi == front.begin() ? hi : hi - 1;
-    const double a = hi->first > lo->first ? (T - lo->first) / (hi->first - lo->first) : 0.0;
+    const double a = hi->first > lo->first ? (t - lo->first) / (hi->first - lo->first) : 0.0;
     const double z = lo->second + a * (hi->second - lo->second);
     sum += std::pow((z - Z) / Z, 2);
     ++count;
   }
-  const double rms = std::sqrt(sum / count);
+  return std::sqrt(sum / count);
+}
+
+TEST(DamBreak, SurgeFrontFollowsTheExperiment) {
+  const auto data = experiment("dam_break_koshizuka_oka_1996.csv");
+  ASSERT_GE(data.size(), 8u) << "reference data not found beside the repository";
+  const double rms = relative_rms(surge_front(), data, 0.0);
   RecordProperty("relative_rms", std::to_string(rms));
   // A regression ceiling, not a check against the experiment: 9.08% measured on one and on two
-  // threads (9.03% with Eq. 4's gradient), most of it the experiment's delayed gate release
-  // (docs/validation.md), which a raw RMS cannot separate from the solver's error; 10% catches a
-  // solver that got worse.
+  // threads (9.03% with Eq. 4's gradient). Koshizuka & Oka's front falls behind the run's more
+  // and more (0.03 of T at T = 0.8, 0.36 at T = 2.7) where Martin & Moyce's keeps one lead (next
+  // test; docs/validation.md), so a raw RMS mixes the experiments' start with their speed; 10%
+  // catches a solver that got worse.
   EXPECT_LT(rms, 0.10);
+}
+
+// Martin & Moyce's larger column (a = 2.25 in) runs at the run's speed once their later start
+// is taken out: the best shift of their time axis leaves an RMS under the 3% issue 16 asks,
+// a check against the experiment with 1.3 points of margin over the 1.70% measured on one and
+// on two threads (best shift +0.186; 1.06-1.19% at 4 and 2 mm with +0.27-0.28). The shift is a
+// start delay of the experiment, so it must be positive, and below 0.4 (20 ms at that scale).
+TEST(DamBreak, SurgeFrontKeepsMartinAndMoyceSpeedAfterTheirStart) {
+  const auto data = experiment("dam_break_martin_moyce_1952.csv", "2.25");
+  ASSERT_GE(data.size(), 4u) << "reference data not found beside the repository";
+  const auto front = surge_front();
+  double best = 0.0, best_rms = relative_rms(front, data, 0.0);
+  for (int k = -500; k <= 500; ++k) {
+    const double rms = relative_rms(front, data, k / 1000.0);
+    if (rms < best_rms) best = k / 1000.0, best_rms = rms;
+  }
+  RecordProperty("shift", std::to_string(best));
+  RecordProperty("shifted_rms", std::to_string(best_rms));
+  EXPECT_GT(best, 0.0);
+  EXPECT_LT(best, 0.4);
+  EXPECT_LT(best_rms, 0.03);
 }
 
 // Bit for bit on several threads (ctest runs this at two): the thread split of every particle
