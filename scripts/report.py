@@ -2,6 +2,7 @@
 import csv
 import math
 import os
+import re
 import sys
 
 import matplotlib
@@ -233,6 +234,112 @@ def surge_experiments():
             for a, t, z in (l.split(",") for l in f if l[0].isdigit()):
                 found.setdefault(f"Martin & Moyce 1952, a = {a} in", []).append((float(t), float(z)))
     return found
+
+
+def water_height(run):
+    """H, the height of the case's (first) water block: the dam break's scale."""
+    with open(os.path.join(run, "input.case")) as f:
+        text = " ".join(l.split("#")[0] for l in f)
+    m = re.search(r"water\s*\{.*?upper\s*\{[^}]*?y:\s*([-+.\deE]+)", text)
+    return float(m.group(1)) if m else None
+
+
+def wall_pressure_experiments():
+    """Impact pressure series on the dam break's downstream wall in docs/reference, keyed by the
+    probe name a case gives them: name -> (label, [(T, P)]), T = t sqrt(g / H), P = p / (rho g H)."""
+    ref = os.path.join(os.path.dirname(__file__), "..", "docs", "reference")
+    found = {}
+    for file, label, probe_of in (("dam_break_lobovsky_2014_pressure.csv", "Lobovsky et al. 2014",
+                                   lambda k: "lobovsky_" + k),
+                                  ("dam_break_buchner_2002_pressure.csv", "Buchner 2002",
+                                   lambda k: "buchner_P1")):
+        path = os.path.join(ref, file)
+        if not os.path.exists(path):
+            continue
+        with open(path) as f:
+            for row in csv.DictReader(l for l in f if not l.startswith("#")):
+                key = row.get("probe") or row["reading"]
+                name = probe_of(key)
+                tag = f"{label} {key}" if "probe" in row else f"{label}, {key}'s reading"
+                found.setdefault(name, {}).setdefault(tag, []).append((float(row["T"]), float(row["P"])))
+    return {n: {tag: sorted(pts) for tag, pts in tags.items()} for n, tags in found.items()}
+
+
+def impact_statistics(T, P, window=0.0):
+    """The first impact at a wall probe: arrival (first P > 0.1 from T = 2 on), its peak and the time to it
+    within 0.5 of arrival, the quasi-static load (mean over 3.5 <= T < 5.5) and the second impact's
+    peak (5.5 <= T < 6.6); with a window, P is first averaged over that span of T (the noise is
+    then the RMS of half the step-to-step change of the raw series over 3.5 <= T < 5.5)."""
+    if window > 0.0:
+        smooth, k0 = [], 0
+        for k, t in enumerate(T):
+            while T[k0] < t - window:
+                k0 += 1
+            smooth.append(sum(P[k0:k + 1]) / (k + 1 - k0))
+    else:
+        smooth = P
+    start = next((t for t, p in zip(T, smooth) if t >= 2.0 and p > 0.1), None)  # no front is there sooner
+    if start is None:
+        return None
+    first = [(p, t) for t, p in zip(T, smooth) if start <= t < start + 0.5]
+    peak, at = max(first)
+    plateau = [p for t, p in zip(T, smooth) if 3.5 <= t < 5.5]
+    second = [p for t, p in zip(T, smooth) if 5.5 <= t < 6.6]
+    still = [(b - a) / 2 for (ta, a), (tb, b) in zip(zip(T, P), zip(T[1:], P[1:])) if 3.5 <= ta < 5.5]
+    return {"arrival": start, "peak": peak, "rise": at - start,
+            "plateau": sum(plateau) / len(plateau) if plateau else float("nan"),
+            "second": max(second) if second else float("nan"),
+            "noise": math.sqrt(sum(x * x for x in still) / len(still)) if len(still) > 1 else float("nan")}
+
+
+def wall_pressure_section(data, to):
+    """Dam-break impact on the downstream wall: each probe named after an experiment's sensor
+    (lobovsky_P1, buchner_P1, ...) against that experiment, in T = t sqrt(g/H), P = p/(rho g H)."""
+    experiments = wall_pressure_experiments()
+    runs = {}
+    for n, r in data.items():
+        path = os.path.join(r, "fluid_series.csv")
+        if os.path.exists(path) and os.path.exists(os.path.join(r, "input.case")):
+            s = series(path)
+            if any(k[2:] in experiments for k in s):
+                runs[n] = (s, water_height(r))
+    if not runs:
+        return []
+    lines = ["## Dam-break impact pressure on the downstream wall", "",
+             "First impact: arrival (first P > 0.1), peak and the time from arrival to it; the "
+             "quasi-static load's mean over 3.5 <= T < 5.5, the second impact's peak over 5.5 <= T "
+             "< 6.6; the run raw and averaged over 0.05 of T, its noise the RMS of half the "
+             "step-to-step change over 3.5 <= T < 5.5.", "",
+             "| probe | series | arrival | peak | rise | mean 3.5-5.5 | second peak | noise |",
+             "|---|---|---|---|---|---|---|---|"]
+    g, rho = 9.81, 1000.0
+    figures = []
+    for probe, tags in experiments.items():
+        present = {n: v for n, v in runs.items() if "p_" + probe in v[0]}
+        if not present:
+            continue
+        fig, ax = plt.subplots(figsize=(6, 4))
+        for n, (s, H) in present.items():
+            T = [t * math.sqrt(g / H) for t in s["t"]]
+            P = [p / (rho * g * H) for p in s["p_" + probe]]
+            ax.plot(T, P, lw=0.6, label=n)
+            for label, w in (("raw", 0.0), ("0.05 average", 0.05)):
+                st = impact_statistics(T, P, w)
+                if st:
+                    lines.append(f"| {probe} | {n}, {label} | {st['arrival']:.2f} | {st['peak']:.2f} | "
+                                 f"{st['rise']:.3f} | {st['plateau']:.3f} | {st['second']:.2f} | "
+                                 f"{st['noise']:.3f} |")
+        for (tag, pts), mark in zip(tags.items(), ("ko", "ks")):
+            ax.plot([t for t, _ in pts], [p for _, p in pts], mark, ms=3, mfc="none", label=tag)
+            st = impact_statistics([t for t, _ in pts], [p for _, p in pts])
+            if st:
+                lines.append(f"| {probe} | {tag} | {st['arrival']:.2f} | {st['peak']:.2f} | "
+                             f"{st['rise']:.3f} | {st['plateau']:.3f} | {st['second']:.2f} | |")
+        ax.set_xlim(2, 7.3)
+        path = f"wall_pressure_{probe}.png"
+        finish(fig, ax, os.path.join(to, path), "T = t sqrt(g / H)", "P = p / (rho g H)")
+        figures.append(f"![{probe}]({path})")
+    return lines + [""] + figures + [""]
 
 
 def case_name(run):
@@ -529,6 +636,8 @@ def main(argv):
                                  f"{st['speed_exp']:.3f} | {st['shift']:+.3f} | {100 * st['rms_shifted']:.2f}% | "
                                  + " ".join(f"{x:+.2f}" for x in st["leads"]) + " |")
             lines.append("")
+
+    lines += wall_pressure_section(data, to)
 
     beams = {n: s for n, s in entry_all(data).items() if "tip_dx" in s}
     gates = {n: s for n, s in beams.items() if "tank_y" not in s}

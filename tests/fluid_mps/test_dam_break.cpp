@@ -1,9 +1,10 @@
-// Dam break of Koshizuka & Oka (1996) at l0 = 8 mm: the surge front against their experiment.
+// Dam breaks against experiments: Koshizuka & Oka's (1996) at l0 = 8 mm, its surge front against
+// theirs and Martin & Moyce's; Lobovsky et al.'s (2014) at H / 40, the pressure on the end wall.
 #include <gtest/gtest.h>
 #include <omp.h>
 
-#include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -15,24 +16,23 @@ namespace {
 
 using namespace mpsfem;
 
-// (T, Z) points of an experiment in docs/reference: the file's rows, or for a file of several
-// columns widths (a leading column a_in) the rows of that width.
+// The last two columns (T and the measured value) of an experiment's rows in docs/reference: all
+// rows, or those whose first column is `key` (a column width, a probe's name).
 std::vector<std::pair<double, double>> experiment(const std::string& name,
-                                                  const std::string& width = "") {
+                                                  const std::string& key = "") {
   std::ifstream in(std::string(MPSFEM_SOURCE_DIR) + "/docs/reference/" + name);
   std::vector<std::pair<double, double>> data;
   std::string line;
   while (std::getline(in, line)) {
-    if (line.empty() || !std::isdigit(static_cast<unsigned char>(line[0]))) continue;
-    if (!width.empty()) {
-      if (line.compare(0, width.size() + 1, width + ",") != 0) continue;
-      line.erase(0, width.size() + 1);
-    }
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> fields;
     std::stringstream s(line);
-    double t, z;
-    char comma;
-    s >> t >> comma >> z;
-    data.emplace_back(t, z);
+    for (std::string f; std::getline(s, f, ',');) fields.push_back(f);
+    if (fields.size() < 2 || (!key.empty() && fields[0] != key)) continue;
+    char* end = nullptr;
+    const double t = std::strtod(fields[fields.size() - 2].c_str(), &end);
+    if (*end != '\0') continue;  // the header
+    data.emplace_back(t, std::stod(fields.back()));
   }
   return data;
 }
@@ -103,6 +103,56 @@ TEST(DamBreak, SurgeFrontKeepsMartinAndMoyceSpeedAfterTheirStart) {
   EXPECT_GT(best, 0.0);
   EXPECT_LT(best, 0.4);
   EXPECT_LT(best_rms, 0.03);
+}
+
+// Lobovsky et al.'s dam break at H / 40: the pressure on the end wall 3 mm above the floor (their
+// sensor P1) against their measurement, in T = t sqrt(g/H) and P = p / (rho g H). Checks against
+// the experiment: the front strikes the wall within 0.2 of T of their impact (T = 2.43; measured
+// 2.56 here on one and on two threads, 2.55 and 2.52 at H / 60 and H / 80), and the load after the
+// impact, while the water piles up against the wall (3.5 <= T < 5.5), averages within 10% of
+// theirs (0.593; measured 0.633, +6.7%; 0.62 at H / 60 and H / 80). A regression ceiling: the
+// probe's step-to-step noise there stays below 0.05 (0.021 measured). Higher up the wall the run
+// reads less than the experiment (docs/validation.md).
+TEST(DamBreak, WallPressureNearTheFloorFollowsLobovsky) {
+  const auto data = experiment("dam_break_lobovsky_2014_pressure.csv", "P1");
+  ASSERT_GE(data.size(), 40u) << "reference data not found beside the repository";
+  const std::string file = mpsfem::testing::case_path("dam_break_lobovsky_coarse");
+  config::Case cfg = load_case(file);
+  const double H = cfg.fluid().water(0).upper().y(), g = 9.81, rho = cfg.fluid().density();
+  const double scale = std::sqrt(g / H);
+  const config::Probe& probe = cfg.fluid().probes(0);
+  ASSERT_EQ(probe.name(), "lobovsky_P1");
+  cfg.set_end_time(5.5 / scale);
+  mps::Solver solver(cfg, mps::build_scene(cfg, file));
+  std::vector<std::pair<double, double>> run;
+  mpsfem::testing::run_fluid(cfg, solver, [&](const mps::Solver& s) {
+    run.emplace_back(s.time() * scale,
+                     s.probe_pressure(probe.point().x(), probe.point().y()) / (rho * g * H));
+  });
+  const auto arrival = [](const std::vector<std::pair<double, double>>& series) {
+    for (const auto& [T, P] : series)
+      if (T >= 2.0 && P > 0.1) return T;  // no front reaches the wall before T = 2
+    return 1e9;
+  };
+  const auto mean = [](const std::vector<std::pair<double, double>>& series) {
+    double sum = 0.0;
+    int n = 0;
+    for (const auto& [T, P] : series)
+      if (T >= 3.5 && T < 5.5) sum += P, ++n;
+    return sum / n;
+  };
+  double flip = 0.0;
+  int steps = 0;
+  for (std::size_t k = 1; k < run.size(); ++k)
+    if (run[k - 1].first >= 3.5)
+      flip += std::pow((run[k].second - run[k - 1].second) / 2, 2), ++steps;
+  flip = std::sqrt(flip / steps);
+  RecordProperty("arrival", std::to_string(arrival(run)));
+  RecordProperty("mean_after_impact", std::to_string(mean(run)));
+  RecordProperty("flip", std::to_string(flip));
+  EXPECT_NEAR(arrival(run), arrival(data), 0.2);
+  EXPECT_NEAR(mean(run) / mean(data), 1.0, 0.10);
+  EXPECT_LT(flip, 0.05);
 }
 
 // Bit for bit on several threads (ctest runs this at two): the thread split of every particle
