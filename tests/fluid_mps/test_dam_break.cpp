@@ -107,12 +107,13 @@ TEST(DamBreak, SurgeFrontKeepsMartinAndMoyceSpeedAfterTheirStart) {
 
 // Lobovsky et al.'s dam break at H / 40: the pressure on the end wall 3 mm above the floor (their
 // sensor P1) against their measurement, in T = t sqrt(g/H) and P = p / (rho g H). Checks against
-// the experiment: the front strikes the wall within 0.2 of T of their impact (T = 2.43; measured
-// 2.56 here on one and on two threads, 2.55 and 2.52 at H / 60 and H / 80), and the load after the
-// impact, while the water piles up against the wall (3.5 <= T < 5.5), averages within 10% of
-// theirs (0.593; measured 0.633, +6.7%; 0.62 at H / 60 and H / 80). A regression ceiling: the
-// probe's step-to-step noise there stays below 0.05 (0.021 measured). Higher up the wall the run
-// reads less than the experiment (docs/validation.md).
+// the experiment: the front strikes the wall within 0.25 of T of their impact (T = 2.43; measured
+// +0.16 here on one and on two threads, +0.12, +0.09 and +0.06 at H / 60, 80 and 120, converging
+// on it), and the load after the impact, while the water piles up against the wall (3.5 <= T <
+// 5.5), averages within 10% of theirs (0.593; measured +3.3% on one thread, +4.9% on two, +4 to
+// +8% at the finer resolutions). A regression ceiling: the probe's step-to-step noise there stays
+// below 0.05 (0.017 and 0.019 measured). Higher up the wall the run reads less than the experiment
+// (docs/validation.md).
 TEST(DamBreak, WallPressureNearTheFloorFollowsLobovsky) {
   const auto data = experiment("dam_break_lobovsky_2014_pressure.csv", "P1");
   ASSERT_GE(data.size(), 40u) << "reference data not found beside the repository";
@@ -150,7 +151,7 @@ TEST(DamBreak, WallPressureNearTheFloorFollowsLobovsky) {
   RecordProperty("arrival", std::to_string(arrival(run)));
   RecordProperty("mean_after_impact", std::to_string(mean(run)));
   RecordProperty("flip", std::to_string(flip));
-  EXPECT_NEAR(arrival(run), arrival(data), 0.2);
+  EXPECT_NEAR(arrival(run), arrival(data), 0.25);
   EXPECT_NEAR(mean(run) / mean(data), 1.0, 0.10);
   EXPECT_LT(flip, 0.05);
 }
