@@ -450,6 +450,60 @@ def gate_section(data, gates, to):
     return lines
 
 
+def half_cycles(T, E):
+    """The experiment's half-cycles between its sign changes: (start, end) spans of T, leaving
+    out the digitising's flickers (spans under 0.1 s)."""
+    cuts = [T[0]] + [0.5 * (a + b) for a, b, x, y in zip(T, T[1:], E, E[1:]) if (x < 0) != (y < 0)]
+    return [(a, b) for a, b in zip(cuts, cuts[1:] + [T[-1]]) if b - a >= 0.1]
+
+
+def sloshing_section(data, to):
+    """A swayed tank's surface elevation at a gauge named after an experiment (level_faltinsen)
+    against it: the RMS difference, and each of the experiment's half-cycles' extreme beside the
+    run's over the same span."""
+    ref = os.path.join(os.path.dirname(__file__), "..", "docs", "reference", "sloshing_faltinsen_2000.csv")
+    runs = {n: series(os.path.join(r, "fluid_series.csv")) for n, r in data.items()
+            if os.path.exists(os.path.join(r, "fluid_series.csv"))}
+    runs = {n: s for n, s in runs.items() if "level_faltinsen" in s}
+    if not runs or not os.path.exists(ref):
+        return []
+    with open(ref) as f:
+        exp = sorted(tuple(map(float, l.split(","))) for l in f if l[0].isdigit())
+    T, E = [t for t, _ in exp], [e for _, e in exp]
+    depth = 0.6  # the experiment's still water
+    fig, ax = plt.subplots(figsize=(7, 4))
+    lines = ["## Sloshing in a swayed tank against Faltinsen et al. (2000)", "",
+             "Elevation 0.05 m from the left wall; each half-cycle of the experiment (between its "
+             "sign changes) with its extreme, and the run's over the same span.", "",
+             "| run | RMS difference t <= 2.6 s (m) | over the run (m) | extremes: run / experiment (m, at s) |",
+             "|---|---|---|---|"]
+    for n, s in runs.items():
+        t, h = s["t"], [v - depth for v in s["level_faltinsen"]]
+        ax.plot(t, h, lw=0.7, label=n)
+
+        def at(x):
+            k = min(max(1, next((i for i, y in enumerate(t) if y >= x), len(t) - 1)), len(t) - 1)
+            a = (x - t[k - 1]) / (t[k] - t[k - 1]) if t[k] > t[k - 1] else 0.0
+            return h[k - 1] + a * (h[k] - h[k - 1])
+
+        def rms(end):
+            d = [at(x) - e for x, e in exp if x <= min(end, t[-1])]
+            return math.sqrt(sum(v * v for v in d) / len(d))
+
+        cells = []
+        for lo, hi in half_cycles(T, E):
+            if hi > t[-1]:
+                break
+            e = max(((v, x) for x, v in exp if lo <= x <= hi), key=lambda p: abs(p[0]))
+            r = [(v, x) for x, v in zip(t, h) if lo <= x <= hi]
+            r = max(r, key=lambda p: p[0]) if e[0] > 0 else min(r, key=lambda p: p[0])
+            cells.append(f"{r[0]:+.3f} / {e[0]:+.3f} ({r[1]:.2f} / {e[1]:.2f})")
+        lines.append(f"| {n} | {rms(2.6):.4f} | {rms(t[-1]):.4f} | " + "; ".join(cells) + " |")
+    ax.plot(T, E, "ko", ms=2.5, mfc="none", label="Faltinsen et al. 2000 (Fig. 7)")
+    finish(fig, ax, os.path.join(to, "sloshing_faltinsen.png"), "t (s)", "elevation at 0.05 m from the wall (m)")
+    return lines + ["", "![sloshing](sloshing_faltinsen.png)", ""]
+
+
 def tank_section(data, tanks, to):
     """A structure in a moving tank: its tip against time beside the tank's pose, and snapshots
     of water and structure spread over the run, all in the tank's frame."""
@@ -638,6 +692,7 @@ def main(argv):
             lines.append("")
 
     lines += wall_pressure_section(data, to)
+    lines += sloshing_section(data, to)
 
     beams = {n: s for n, s in entry_all(data).items() if "tip_dx" in s}
     gates = {n: s for n, s in beams.items() if "tank_y" not in s}

@@ -4,38 +4,17 @@
 #include <omp.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
 #include "common/error.hpp"
 #include "fluid_mps/scene.hpp"
 #include "tests/fluid_mps/run_fluid.hpp"
+#include "tests/support/csv.hpp"
 
 namespace {
 
 using namespace mpsfem;
-
-// The last two columns (T and the measured value) of an experiment's rows in docs/reference: all
-// rows, or those whose first column is `key` (a column width, a probe's name).
-std::vector<std::pair<double, double>> experiment(const std::string& name,
-                                                  const std::string& key = "") {
-  std::ifstream in(std::string(MPSFEM_SOURCE_DIR) + "/docs/reference/" + name);
-  std::vector<std::pair<double, double>> data;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::vector<std::string> fields;
-    std::stringstream s(line);
-    for (std::string f; std::getline(s, f, ',');) fields.push_back(f);
-    if (fields.size() < 2 || (!key.empty() && fields[0] != key)) continue;
-    char* end = nullptr;
-    const double t = std::strtod(fields[fields.size() - 2].c_str(), &end);
-    if (*end != '\0') continue;  // the header
-    data.emplace_back(t, std::stod(fields.back()));
-  }
-  return data;
-}
 
 // The coarse case's surge front to T = 3 as (T, Z), T = t sqrt(2 g / L), Z = x / L.
 std::vector<std::pair<double, double>> surge_front() {
@@ -72,7 +51,7 @@ double relative_rms(const std::vector<std::pair<double, double>>& front,
 }
 
 TEST(DamBreak, SurgeFrontFollowsTheExperiment) {
-  const auto data = experiment("dam_break_koshizuka_oka_1996.csv");
+  const auto data = mpsfem::testing::reference_points("dam_break_koshizuka_oka_1996.csv");
   ASSERT_GE(data.size(), 8u) << "reference data not found beside the repository";
   const double rms = relative_rms(surge_front(), data, 0.0);
   RecordProperty("relative_rms", std::to_string(rms));
@@ -90,7 +69,7 @@ TEST(DamBreak, SurgeFrontFollowsTheExperiment) {
 // on two threads (best shift +0.186; 1.06-1.19% at 4 and 2 mm with +0.27-0.28). The shift is a
 // start delay of the experiment, so it must be positive, and below 0.4 (20 ms at that scale).
 TEST(DamBreak, SurgeFrontKeepsMartinAndMoyceSpeedAfterTheirStart) {
-  const auto data = experiment("dam_break_martin_moyce_1952.csv", "2.25");
+  const auto data = mpsfem::testing::reference_points("dam_break_martin_moyce_1952.csv", "2.25");
   ASSERT_GE(data.size(), 4u) << "reference data not found beside the repository";
   const auto front = surge_front();
   double best = 0.0, best_rms = relative_rms(front, data, 0.0);
@@ -115,7 +94,7 @@ TEST(DamBreak, SurgeFrontKeepsMartinAndMoyceSpeedAfterTheirStart) {
 // below 0.05 (0.017 and 0.019 measured). Higher up the wall the run reads less than the experiment
 // (docs/validation.md).
 TEST(DamBreak, WallPressureNearTheFloorFollowsLobovsky) {
-  const auto data = experiment("dam_break_lobovsky_2014_pressure.csv", "P1");
+  const auto data = mpsfem::testing::reference_points("dam_break_lobovsky_2014_pressure.csv", "P1");
   ASSERT_GE(data.size(), 40u) << "reference data not found beside the repository";
   const std::string file = mpsfem::testing::case_path("dam_break_lobovsky_coarse");
   config::Case cfg = load_case(file);

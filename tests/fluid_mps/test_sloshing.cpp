@@ -1,6 +1,7 @@
 // The fluid in a moving tank, solved in the tank's frame: the still tank heaved (the pressure
 // follows the apparent gravity) and rolled to a tilt (the tilted hydrostatic pressure), and the
-// swayed tank's free sloshing against linear theory.
+// swayed tank's free sloshing against linear theory, and its forced sloshing against Faltinsen et
+// al.'s experiment.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "tests/fluid_mps/run_fluid.hpp"
+#include "tests/support/csv.hpp"
 
 namespace {
 
@@ -132,6 +134,59 @@ TEST(Sloshing, FreeSloshingKeepsLinearTheorysPeriod) {
   // +1.62% on two; Eq. 4's pair sum instead sloshes 7-14% too fast).
   RecordProperty("period_error", std::to_string(measured / period - 1.0));
   EXPECT_NEAR(measured, period, 0.03 * period);
+}
+
+// Faltinsen et al.'s (2000) swayed tank at l0 = 20 mm over its first two sway periods, against
+// their measured elevation 0.05 m from the left wall. Checks against the experiment: the RMS
+// difference over t <= 2.6 s stays within 0.3 of their largest elevation there (0.142 m;
+// measured 0.21 of it on two threads), and in each of their half-cycles (between sign changes)
+// the run's extreme of the same sign is within 0.025 m of theirs (measured 0.010-0.014 m, the
+// run's extremes 0.04-0.2 s earlier; at l0 = 10 mm docs/validation.md).
+TEST(Sloshing, SwayedTankFollowsFaltinsensExperiment) {
+  const auto data = mpsfem::testing::reference_points("sloshing_faltinsen_2000.csv");
+  ASSERT_GE(data.size(), 100u) << "reference data not found beside the repository";
+  const std::string file = mpsfem::testing::case_path("sloshing_faltinsen_coarse");
+  config::Case cfg = load_case(file);
+  const double end = 2.6, depth = cfg.fluid().water(0).upper().y();
+  cfg.set_end_time(end + 0.1);
+  ASSERT_EQ(cfg.fluid().gauges(0).name(), "faltinsen");
+  const double x = cfg.fluid().gauges(0).x();
+  mps::Solver solver(cfg, mps::build_scene(cfg, file));
+  std::vector<std::pair<double, double>> run;
+  mpsfem::testing::run_fluid(
+      cfg, solver, [&](const mps::Solver& f) { run.emplace_back(f.time(), f.level(x) - depth); });
+  const auto at = [&](double t) {
+    auto hi = std::lower_bound(run.begin(), run.end(), std::make_pair(t, -1e9));
+    if (hi == run.begin()) return hi->second;
+    const auto lo = hi - 1;
+    return lo->second + (t - lo->first) / (hi->first - lo->first) * (hi->second - lo->second);
+  };
+  double sum = 0.0, largest = 0.0;
+  int n = 0;
+  for (const auto& [t, e] : data)
+    if (t <= end) sum += std::pow(at(t) - e, 2), largest = std::max(largest, std::fabs(e)), ++n;
+  const double rms = std::sqrt(sum / n);
+  RecordProperty("rms_over_largest", std::to_string(rms / largest));
+  EXPECT_LT(rms, 0.3 * largest);
+  // The experiment's half-cycles (runs of one sign, over 0.1 s long: the digitising flickers).
+  std::size_t first = 0;
+  double worst = 0.0;
+  for (std::size_t k = 1; k <= data.size(); ++k) {
+    if (k < data.size() && (data[k].second < 0.0) == (data[first].second < 0.0)) continue;
+    const double lo = data[first].first, hi = data[k - 1].first,
+                 sign = data[first].second < 0 ? -1 : 1;
+    if (hi > end) break;
+    if (hi - lo >= 0.1) {
+      double theirs = 0.0, ours = 0.0;
+      for (std::size_t j = first; j < k; ++j) theirs = std::max(theirs, sign * data[j].second);
+      for (const auto& [t, e] : run)
+        if (t >= lo && t <= hi) ours = std::max(ours, sign * e);
+      EXPECT_NEAR(ours, theirs, 0.025) << "half-cycle " << lo << "-" << hi << " s";
+      worst = std::max(worst, std::fabs(ours - theirs));
+    }
+    first = k;
+  }
+  RecordProperty("worst_extreme_difference", std::to_string(worst));
 }
 
 }  // namespace

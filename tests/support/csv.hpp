@@ -1,9 +1,12 @@
 #pragma once
-// Reads a CSV time series written by TimeSeries: header line, then numbers.
+// Reads a CSV time series written by TimeSeries (header line, then numbers), and the measured
+// series of docs/reference.
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace mpsfem::testing {
@@ -24,6 +27,27 @@ inline Columns read_csv(const std::string& path) {
       cols[names[c]].push_back(std::stod(cell));
   }
   return cols;
+}
+
+// The last two columns (time and the measured value) of a series' rows in docs/reference: all
+// rows, or those whose first column is `key` (a column width, a probe's name).
+inline std::vector<std::pair<double, double>> reference_points(const std::string& name,
+                                                               const std::string& key = "") {
+  std::ifstream in(std::string(MPSFEM_SOURCE_DIR) + "/docs/reference/" + name);
+  std::vector<std::pair<double, double>> data;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> fields;
+    std::stringstream s(line);
+    for (std::string f; std::getline(s, f, ',');) fields.push_back(f);
+    if (fields.size() < 2 || (!key.empty() && fields[0] != key)) continue;
+    char* end = nullptr;
+    const double t = std::strtod(fields[fields.size() - 2].c_str(), &end);
+    if (*end != '\0') continue;  // the header
+    data.emplace_back(t, std::stod(fields.back()));
+  }
+  return data;
 }
 
 }  // namespace mpsfem::testing
