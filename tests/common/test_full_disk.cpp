@@ -78,7 +78,7 @@ std::vector<double> read_column(const std::string& file, const std::string& name
 
 TEST_F(FullDisk, ASeriesClosesWithEveryRowItWasGiven) {
   std::vector<std::string> columns{"t"};
-  for (int c = 1; c < 12; ++c) columns.push_back("c" + std::to_string(c));
+  for (int c = 1; c < 12; ++c) columns.push_back(std::string("c").append(std::to_string(c)));
   {
     TimeSeries series(path("s.csv"), path("s.h5"), columns, 64);
     std::vector<double> row(columns.size());
