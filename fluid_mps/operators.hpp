@@ -1,6 +1,7 @@
 #pragma once
 // The particle interaction models of Section 2.1.3 at one particle i, over the step's neighbour
 // list; each operator has its own radius re and filters the list on distance.
+#include <Eigen/Dense>
 #include <array>
 #include <cmath>
 
@@ -53,6 +54,18 @@ inline Vec gradient(const Particles& ps, const NeighborList& nl, std::size_t i, 
   });
   for (int d = 0; d < kDim; ++d) g[d] *= kDim / n0;
   return g;
+}
+
+// The inverse of Khayyer & Gotoh's (2011) corrective matrix, D/n0 sum W r_ij (x) r_ij / r^2, which
+// is the identity on the full lattice.
+inline Eigen::Matrix<double, kDim, kDim> moment_matrix(const Particles& ps, const NeighborList& nl,
+                                                       std::size_t i, double re, double n0) {
+  Eigen::Matrix<double, kDim, kDim> m = Eigen::Matrix<double, kDim, kDim>::Zero();
+  for_each_within(ps, nl, i, re, [&](std::int32_t, const Vec& dx, double r, double w) {
+    const Eigen::Map<const Eigen::Matrix<double, kDim, 1>> e(dx.data());
+    m += (w / (r * r)) * e * e.transpose();
+  });
+  return (kDim / n0) * m;
 }
 
 // Eq. 5 for the velocity field.

@@ -344,8 +344,11 @@ void Solver::correct(double dt) {
   const double rho = cfg_.fluid().density();
   const std::size_t n = ps_.size();
   // Eq. 4 with the pair sum p_j + p_i, with p_j - min(p) of the support, or with the pair sum
-  // above that minimum, p_j + p_i - 2 min(p).
+  // above that minimum, p_j + p_i - 2 min(p); with fluid.gradient_correction times Khayyer &
+  // Gotoh's corrective matrix wherever the support is well posed.
   const auto form = cfg_.fluid().gradient_form();
+  const bool corrected = cfg_.fluid().gradient_correction();
+  const double well_posed = cfg_.fluid().gradient_correction_determinant();
   auto pressure = [&](std::int32_t j) { return ps_.p[j]; };
 #pragma omp parallel for schedule(static)
   for (std::size_t i = ps_.first_fluid; i < n; ++i) {
@@ -357,7 +360,14 @@ void Solver::correct(double dt) {
     const double base = form == config::Fluid::PAIR_SUM           ? ps_.p[i]
                         : form == config::Fluid::MINIMUM_PRESSURE ? -lowest
                                                                   : ps_.p[i] - 2.0 * lowest;
-    const Vec g = gradient(ps_, neighbors_, i, model_.re_small, model_.n0_small, pressure, base);
+    Vec g = gradient(ps_, neighbors_, i, model_.re_small, model_.n0_small, pressure, base);
+    if (corrected && !ps_.surface[i]) {
+      const auto m = moment_matrix(ps_, neighbors_, i, model_.re_small, model_.n0_small);
+      if (m.determinant() > well_posed) {
+        Eigen::Map<Eigen::Matrix<double, kDim, 1>> v(g.data());
+        v = m.ldlt().solve(Eigen::Matrix<double, kDim, 1>(v));
+      }
+    }
     for (int d = 0; d < kDim; ++d) scratch_[d][i] = g[d];
   }
 #pragma omp parallel for schedule(static)

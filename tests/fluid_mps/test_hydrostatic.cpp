@@ -99,4 +99,18 @@ TEST(Hydrostatic, HigherOrderLaplacianOnTheGradientSupportHoldsStillWaterUnrelax
   EXPECT_LT(record.flip, 0.01);
 }
 
+// Khayyer & Gotoh's corrective matrix on the default gradient keeps still water at rho g h: within
+// 3% (-1.46% measured on one and on two threads; +0.56% uncorrected), its flip below 0.5% of
+// rho g h, issue 16's bound (0.33% on both; 0.23% uncorrected).
+TEST(Hydrostatic, CorrectedGradientHoldsStillWater) {
+  config::Case cfg = load_case(mpsfem::testing::case_path("hydrostatic_tank"));
+  cfg.mutable_fluid()->set_gradient_correction(true);
+  mps::Solver solver(cfg, mps::build_scene(cfg, mpsfem::testing::case_path("hydrostatic_tank")));
+  const ProbeRecord record = run_and_probe(cfg, solver);
+  RecordProperty("pressure_error", std::to_string(record.error));
+  EXPECT_NEAR(record.error, 0.0, 0.03);
+  RecordProperty("pressure_flip", std::to_string(record.flip));
+  EXPECT_LT(record.flip, 0.005);
+}
+
 }  // namespace

@@ -20,15 +20,17 @@ struct Lattice {
   std::size_t centre = 0;
 };
 
-// A (2m+1)^2 block of fluid particles; the centre's supports are full for both radii.
-Lattice lattice(int m, double re_list) {
+// A (2m+1)^2 block of fluid particles, spaced l0 (or sx l0 by sy l0); the centre's supports are
+// full for both radii.
+Lattice lattice(int m, double re_list, double sx = 1.0, double sy = 1.0) {
   Lattice l;
   for (int j = -m; j <= m; ++j)
     for (int i = -m; i <= m; ++i) {
       if (i == 0 && j == 0) l.centre = l.ps.size();
-      l.ps.add(Kind::Fluid, {0.3 + i * kL0, 0.2 + j * kL0});
+      l.ps.add(Kind::Fluid, {0.3 + i * sx * kL0, 0.2 + j * sy * kL0});
     }
-  l.nl.configure(re_list, {0.3 - m * kL0, 0.2 - m * kL0}, {0.3 + m * kL0, 0.2 + m * kL0});
+  l.nl.configure(re_list, {0.3 - m * sx * kL0, 0.2 - m * sy * kL0},
+                 {0.3 + m * sx * kL0, 0.2 + m * sy * kL0});
   l.nl.build(l.ps);
   return l;
 }
@@ -72,6 +74,28 @@ TEST(Operators, GradientOfALinearFieldIsExactInTheInterior) {
   const Vec g = gradient(l.ps, l.nl, l.centre, m.re_small, m.n0_small, f, f(l.centre));
   EXPECT_NEAR(g[0], 300.0, 1e-9);
   EXPECT_NEAR(g[1], -70.0, 1e-9);
+}
+
+// Khayyer & Gotoh's corrective matrix: the identity on the lattice, and on a lattice stretched
+// to 1.15 l0 by 0.9 l0 (still symmetric about each particle, so the pair sum's extra term
+// vanishes) the corrected gradient of a linear field is exact where Eq. 4's is off by the
+// anisotropy of the support.
+TEST(Operators, CorrectiveMatrixMakesTheGradientExactOnAStretchedLattice) {
+  const Model m = lattice_model(fluid());
+  const Lattice square = lattice(6, m.re_lap);
+  EXPECT_LT((moment_matrix(square.ps, square.nl, square.centre, m.re_small, m.n0_small) -
+             Eigen::Matrix<double, kDim, kDim>::Identity())
+                .norm(),
+            1e-12);
+  Lattice l = lattice(6, m.re_lap, 1.15, 0.9);
+  auto f = [&](std::int32_t j) { return 5.0 + 300.0 * l.ps.r[0][j] - 70.0 * l.ps.r[1][j]; };
+  const Vec g = gradient(l.ps, l.nl, l.centre, m.re_small, m.n0_small, f, f(l.centre));
+  const auto c = moment_matrix(l.ps, l.nl, l.centre, m.re_small, m.n0_small);
+  const Eigen::Matrix<double, kDim, 1> corrected =
+      c.ldlt().solve(Eigen::Map<const Eigen::Matrix<double, kDim, 1>>(g.data()));
+  EXPECT_GT(std::fabs(g[0] / 300.0 - 1.0), 0.05);  // uncorrected: off by the stretch
+  EXPECT_NEAR(corrected[0], 300.0, 1e-9);
+  EXPECT_NEAR(corrected[1], -70.0, 1e-9);
 }
 
 // The three gradient forms, (f_j + base) with base f_i (Eq. 4's pair sum), -f_min (Koshizuka &
