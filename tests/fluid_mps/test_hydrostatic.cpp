@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 
 #include "tests/fluid_mps/run_fluid.hpp"
@@ -81,21 +82,29 @@ TEST(Hydrostatic, PressureIsRhoGhAndTheSurfaceStaysFlat) {
   EXPECT_LT(*hi - *lo, l0);
 }
 
-// Khayyer & Gotoh 2010's higher-order Laplacian on the gradient's support (re = 2.1 l0) needs no
-// relaxation of the source in still water: the paper's source (divergence_relaxation 1), where
-// Eq. 6 on its 4.01 l0 flips by 4.9% (with Eq. 4's gradient).
-TEST(Hydrostatic, HigherOrderLaplacianOnTheGradientSupportHoldsStillWaterUnrelaxed) {
+// The still tank with an option of the pressure set, probed as above; both figures recorded.
+ProbeRecord still_tank_with(const std::function<void(config::Fluid&)>& option) {
   config::Case cfg = load_case(mpsfem::testing::case_path("hydrostatic_tank"));
-  cfg.mutable_fluid()->set_laplacian_form(config::Fluid::HIGHER_ORDER);
-  cfg.mutable_fluid()->set_laplacian_radius(2.1);
-  cfg.mutable_fluid()->set_divergence_relaxation(1.0);
+  option(*cfg.mutable_fluid());
   mps::Solver solver(cfg, mps::build_scene(cfg, mpsfem::testing::case_path("hydrostatic_tank")));
   const ProbeRecord record = run_and_probe(cfg, solver);
-  // Against rho g h within 2% (+1.12% measured on one and on two threads; -0.14% with Eq. 4's
-  // gradient); the flip below 1% (0.40% on one and two threads; 0.26% with Eq. 4's).
-  RecordProperty("pressure_error", std::to_string(record.error));
+  ::testing::Test::RecordProperty("pressure_error", std::to_string(record.error));
+  ::testing::Test::RecordProperty("pressure_flip", std::to_string(record.flip));
+  return record;
+}
+
+// Khayyer & Gotoh 2010's higher-order Laplacian on the gradient's support (re = 2.1 l0) needs no
+// relaxation of the source in still water: the paper's source (divergence_relaxation 1), where
+// Eq. 6 on its 4.01 l0 flips by 4.9% (with Eq. 4's gradient). Against rho g h within 2% (+1.12%
+// measured on one and on two threads; -0.14% with Eq. 4's gradient); the flip below 1% (0.40%
+// on one and two threads; 0.26% with Eq. 4's).
+TEST(Hydrostatic, HigherOrderLaplacianOnTheGradientSupportHoldsStillWaterUnrelaxed) {
+  const ProbeRecord record = still_tank_with([](config::Fluid& f) {
+    f.set_laplacian_form(config::Fluid::HIGHER_ORDER);
+    f.set_laplacian_radius(2.1);
+    f.set_divergence_relaxation(1.0);
+  });
   EXPECT_NEAR(record.error, 0.0, 0.02);
-  RecordProperty("pressure_flip", std::to_string(record.flip));
   EXPECT_LT(record.flip, 0.01);
 }
 
@@ -103,13 +112,9 @@ TEST(Hydrostatic, HigherOrderLaplacianOnTheGradientSupportHoldsStillWaterUnrelax
 // 3% (-1.46% measured on one and on two threads; +0.56% uncorrected), its flip below 0.5% of
 // rho g h, issue 16's bound (0.33% on both; 0.23% uncorrected).
 TEST(Hydrostatic, CorrectedGradientHoldsStillWater) {
-  config::Case cfg = load_case(mpsfem::testing::case_path("hydrostatic_tank"));
-  cfg.mutable_fluid()->set_gradient_correction(true);
-  mps::Solver solver(cfg, mps::build_scene(cfg, mpsfem::testing::case_path("hydrostatic_tank")));
-  const ProbeRecord record = run_and_probe(cfg, solver);
-  RecordProperty("pressure_error", std::to_string(record.error));
+  const ProbeRecord record =
+      still_tank_with([](config::Fluid& f) { f.set_gradient_correction(true); });
   EXPECT_NEAR(record.error, 0.0, 0.03);
-  RecordProperty("pressure_flip", std::to_string(record.flip));
   EXPECT_LT(record.flip, 0.005);
 }
 
