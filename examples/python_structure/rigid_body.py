@@ -6,7 +6,8 @@ Buffers classes protoc generates from proto/coupling.proto and proto/case.proto 
 The body is the one of structure_rigid (same equations, to rounding): three degrees of freedom
 (x, y, theta) about the centre of body.circle, interface nodes evenly spaced on the circle,
 gravity, the case's fixed degrees of freedom, and Newmark's average acceleration (Eqs. 14-15,
-beta = 1/4, gamma = 1/2). It writes OUTPUT/structure_series.csv as structure_rigid does.
+beta = 1/4, gamma = 1/2). In a moving tank (tank_motion) it solves in the tank's frame, as
+structure_rigid does. It writes OUTPUT/structure_series.csv as structure_rigid does.
 
   python_structure --case CASE --output DIR [--endpoint ENDPOINT]
 """
@@ -27,6 +28,61 @@ PROTOCOL_VERSION = 2
 NAME = "python_structure"
 
 
+class TankMotion:
+    """The prescribed motion of the tank (case field tank_motion) and the body force it puts on a
+    body in the tank's frame, as common/tank_motion.hpp writes it: with omega = theta' and
+    alpha = theta'', f = R^T (g - s'') - alpha z x (x - c) - 2 omega z x x' + omega^2 (x - c)."""
+
+    def __init__(self, cfg):
+        self.motion = cfg.tank_motion
+        self.gravity = (cfg.gravity.x, cfg.gravity.y)
+        self.moving = cfg.HasField("tank_motion")
+
+    @staticmethod
+    def harmonic(h, scale, t):
+        """q, q', q'' of amplitude sin(2 pi t / period + phase) over its cycles, then going on at
+        the last rate."""
+        if h.amplitude == 0.0:
+            return 0.0, 0.0, 0.0
+        omega, a = 2.0 * math.pi / h.period, scale * h.amplitude
+        phase = h.phase * math.pi / 180.0
+        end = h.cycles * h.period if h.cycles > 0.0 else math.inf
+        tau = min(t, end)
+        q = a * math.sin(omega * tau + phase)
+        rate = a * omega * math.cos(omega * tau + phase)
+        acceleration = -a * omega * omega * math.sin(omega * tau + phase)
+        if t >= end:
+            q += rate * (t - end)
+            acceleration = 0.0
+        return q, rate, acceleration
+
+    def pose(self, t):
+        """The tank's sway and heave (m) and roll (rad) at t."""
+        m = self.motion
+        return (self.harmonic(m.sway, 1.0, t)[0], self.harmonic(m.heave, 1.0, t)[0],
+                self.harmonic(m.roll, math.pi / 180.0, t)[0])
+
+    def frame(self, t):
+        """(R^T (g - s''), omega, alpha, roll centre) at t."""
+        if not self.moving:
+            return self.gravity, 0.0, 0.0, (0.0, 0.0)
+        m = self.motion
+        sway, heave = self.harmonic(m.sway, 1.0, t), self.harmonic(m.heave, 1.0, t)
+        roll = self.harmonic(m.roll, math.pi / 180.0, t)
+        gx, gy = self.gravity[0] - sway[2], self.gravity[1] - heave[2]
+        c, s = math.cos(roll[0]), math.sin(roll[0])
+        centre = (m.roll_center.x, m.roll_center.y)
+        return (c * gx + s * gy, -s * gx + c * gy), roll[1], roll[2], centre
+
+    @staticmethod
+    def body_force(frame, x, u):
+        """The frame's force per unit mass at x moving at u, both in the tank's frame."""
+        uniform, omega, alpha, centre = frame
+        rx, ry = x[0] - centre[0], x[1] - centre[1]
+        return (uniform[0] + alpha * ry + 2.0 * omega * u[1] + omega * omega * rx,
+                uniform[1] - alpha * rx - 2.0 * omega * u[0] + omega * omega * ry)
+
+
 class RigidBody:
     """x, y, theta of the centre; velocities; accelerations; the nodes' offsets from the centre."""
 
@@ -35,11 +91,11 @@ class RigidBody:
         self.mass = (r.mass, r.mass, r.moment_of_inertia)
         self.free = tuple(0.0 if fixed else 1.0 for fixed in (r.fix_x, r.fix_y, r.fix_rotation))
         self.forced = r.forced_motion
-        self.gravity_load = (r.mass * cfg.gravity.x, r.mass * cfg.gravity.y, 0.0)
+        self.tank = TankMotion(cfg)
         v0 = cfg.body.initial_velocity
         self.q = [c.center.x, c.center.y, 0.0]
         self.v = [v0.x * self.free[0], v0.y * self.free[1], 0.0]
-        self.a = self.acceleration((0.0, 0.0, 0.0))  # replaced by the first step's load
+        self.a = self.acceleration((0.0, 0.0, 0.0), 0.0)  # replaced by the first step's load
         self.started = False
         n = r.surface_nodes
         self.offsets, self.positions0, self.normals0, self.areas, self.segments = [], [], [], [], []
@@ -88,14 +144,19 @@ class RigidBody:
             f[2] += rx * fy - ry * fx
         return f
 
-    def acceleration(self, fluid_load):
+    def acceleration(self, fluid_load, t):
+        """Gravity, and in a moving tank the frame's forces at t (the step's end) on the centre as
+        it was at the step's start, with the Euler moment -I alpha."""
         if self.forced:
             return [0.0, 0.0, 0.0]
-        return [(fluid_load[k] + self.gravity_load[k]) / self.mass[k] * self.free[k] for k in range(3)]
+        frame = self.tank.frame(t)
+        b = TankMotion.body_force(frame, self.q[:2], self.v[:2])
+        body = (self.mass[0] * b[0], self.mass[1] * b[1], -self.mass[2] * frame[2])
+        return [(fluid_load[k] + body[k]) / self.mass[k] * self.free[k] for k in range(3)]
 
-    def step(self, dt, fluid_load):
+    def step(self, dt, fluid_load, t_end):
         """Eq. 15 with beta = 1/4, then Eq. 14 with gamma = 1/2."""
-        a_new = self.acceleration(fluid_load)
+        a_new = self.acceleration(fluid_load, t_end)
         if not self.started:  # the load at t = 0 is first known now
             self.a = a_new
         self.started = True
@@ -166,15 +227,18 @@ def load_case(path):
 
 
 class Series:
-    """OUTPUT/structure_series.csv, a row as it comes (the columns of structure_rigid's)."""
+    """OUTPUT/structure_series.csv, a row as it comes (the columns of structure_rigid's; in a moving
+    tank the results are in its frame, and the tank's pose closes the row)."""
 
-    def __init__(self, path):
+    def __init__(self, path, tank):
+        self.tank = tank
         self.file = open(path, "w")
-        self.file.write("t,x,y,theta,vx,vy,omega,fx,fy\n")
+        pose = ",tank_x,tank_y,tank_angle" if tank.moving else ""
+        self.file.write("t,x,y,theta,vx,vy,omega,fx,fy" + pose + "\n")
         self.file.flush()
 
     def record(self, t, body, f):
-        row = [t, *body.q, *body.v, f[0], f[1]]
+        row = [t, *body.q, *body.v, f[0], f[1], *(self.tank.pose(t) if self.tank.moving else ())]
         self.file.write(",".join("%.12g" % v for v in row) + "\n")
         self.file.flush()
 
@@ -199,8 +263,9 @@ def run(cfg, link, body, series):
         while True:  # one pass in the explicit scheme; until converged in the implicit one
             received = link.receive("load")
             load = body.resultant(received)
-            for _ in range(decision.subcycles):
-                body.step(decision.dt / decision.subcycles, load)
+            h = decision.dt / decision.subcycles
+            for k in range(decision.subcycles):
+                body.step(h, load, t + (k + 1) * h)
             if not welcome.implicit:
                 break
             d, u = body.interface_state()
@@ -230,15 +295,13 @@ def main():
         if args.restart:
             raise ValueError(f"--restart {args.restart}: {NAME} writes no restart files to resume from")
         cfg = load_case(args.case)
-        if cfg.HasField("tank_motion"):
-            raise ValueError(f"{args.case}: tank_motion: {NAME} does not take the tank's frame "
-                             "(structure_rigid and structure_fem do)")
         k = cfg.coupling
         link = CouplerLink(args.endpoint or k.endpoint,
                            (k.heartbeat_interval, k.participant_timeout, k.connect_timeout))
-        series = Series(os.path.join(args.output, "structure_series.csv"))
+        body = RigidBody(cfg)
+        series = Series(os.path.join(args.output, "structure_series.csv"), body.tank)
         started = time.monotonic()
-        steps = run(cfg, link, RigidBody(cfg), series)
+        steps = run(cfg, link, body, series)
         wall = time.monotonic() - started
         print(f"{NAME}: profile: {wall:.1f} s wall over {steps} steps: own work "
               f"{wall - link.waiting:.2f} s, waiting for the coupler {link.waiting:.1f} s",

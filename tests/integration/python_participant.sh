@@ -4,7 +4,7 @@
 # 1e-9 of each column's largest magnitude; the CSVs carry 12 digits). Three runs each: the
 # hydrostatic stand-in (where the body also rises at g, v = g t within 1%), the same with the
 # implicit scheme (the Python side's repeats), and fluid_mps's coarse water entry through the
-# slam (to 0.02 s).
+# slam (to 0.02 s), also in a swayed, heaved and rolled tank.
 . "$(dirname "$0")/script_test.sh" "$1"
 pair() {  # pair NAME CASE: runs CASE with structure_rigid and with python_structure
   local name=$1 case=$2
@@ -39,5 +39,12 @@ pair archimedes_implicit "$work/implicit.case"
 sed -e 's/solver: "python_structure".*/solver: "structure_rigid"/' -e 's/^end_time: .*/end_time: 0.02/' \
   "$root/examples/python_structure/water_entry.case" >"$work/entry.case"
 pair water_entry "$work/entry.case"
-echo "PASS: the Python participant moves the body as structure_rigid does (stand-in, implicit, fluid_mps)"
+# In a swayed, heaved and rolled tank, the body free in x and rotation: the frame's uniform,
+# Euler, Coriolis and centrifugal forces and the Euler moment on both sides.
+sed -e 's/ fix_x: true fix_rotation: true//' -e 's/^end_time: .*/end_time: 0.02\ntank_motion { sway { amplitude: 0.005 period: 0.2 } heave { amplitude: 0.003 period: 0.25 phase: 30 } roll { amplitude: 2 period: 0.2 } roll_center { x: 0 y: 0.3 } }/' \
+  "$work/entry.case" >"$work/moving_tank.case"
+grep -q "^tank_motion" "$work/moving_tank.case" && ! grep -q "fix_x" "$work/moving_tank.case" ||
+  fail "the moving-tank case was not made"
+pair moving_tank "$work/moving_tank.case"
+echo "PASS: the Python participant moves the body as structure_rigid does (stand-in, implicit, fluid_mps, moving tank)"
 rm -rf "$work"
