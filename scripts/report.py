@@ -470,7 +470,6 @@ def sloshing_section(data, to):
     with open(ref) as f:
         exp = sorted(tuple(map(float, l.split(","))) for l in f if l[0].isdigit())
     T, E = [t for t, _ in exp], [e for _, e in exp]
-    depth = 0.6  # the experiment's still water
     fig, ax = plt.subplots(figsize=(7, 4))
     lines = ["## Sloshing in a swayed tank against Faltinsen et al. (2000)", "",
              "Elevation 0.05 m from the left wall; each half-cycle of the experiment (between its "
@@ -478,7 +477,8 @@ def sloshing_section(data, to):
              "| run | RMS difference t <= 2.6 s (m) | over the run (m) | extremes: run / experiment (m, at s) |",
              "|---|---|---|---|"]
     for n, s in runs.items():
-        t, h = s["t"], [v - depth for v in s["level_faltinsen"]]
+        depth = water_height(data[n]) if os.path.exists(os.path.join(data[n], "input.case")) else 0.6
+        t, h = s["t"], [v - depth for v in s["level_faltinsen"]]  # above the still water
         ax.plot(t, h, lw=0.7, label=n)
 
         def at(x):
