@@ -183,6 +183,15 @@ def water_entry_section(data, entry, to):
     return lines
 
 
+def interpolate(xs, ys, x):
+    """ys at x, linear between the samples xs (ascending); the first value before them."""
+    if x <= xs[0]:
+        return ys[0]
+    k = next((i for i, v in enumerate(xs) if v >= x), len(xs) - 1)
+    a = (x - xs[k - 1]) / (xs[k] - xs[k - 1]) if xs[k] > xs[k - 1] else 0.0
+    return ys[k - 1] + a * (ys[k] - ys[k - 1])
+
+
 def front_statistics(T, Z, pts):
     """The surge front against an experiment's points (T < 3): the raw relative RMS; the front
     speed dZ/dT over 1.5 <= T <= 3.1 (least squares at the experiment's own instants, the run
@@ -190,11 +199,7 @@ def front_statistics(T, Z, pts):
     shift of the experiment's time axis (the run compared at T_exp - shift), with that shift: a
     late release of the experiment's gate shows as a positive shift."""
     def at(t):
-        if t <= T[0]:
-            return Z[0]
-        k = next((i for i, x in enumerate(T) if x >= t), len(T) - 1)
-        a = (t - T[k - 1]) / (T[k] - T[k - 1]) if T[k] > T[k - 1] else 0.0
-        return Z[k - 1] + a * (Z[k] - Z[k - 1])
+        return interpolate(T, Z, t)
 
     def rms(shift):
         used = [(t, z) for t, z in pts if t < 3.0 and 0.0 <= t - shift <= T[-1]]
@@ -481,13 +486,8 @@ def sloshing_section(data, to):
         t, h = s["t"], [v - depth for v in s["level_faltinsen"]]  # above the still water
         ax.plot(t, h, lw=0.7, label=n)
 
-        def at(x):
-            k = min(max(1, next((i for i, y in enumerate(t) if y >= x), len(t) - 1)), len(t) - 1)
-            a = (x - t[k - 1]) / (t[k] - t[k - 1]) if t[k] > t[k - 1] else 0.0
-            return h[k - 1] + a * (h[k] - h[k - 1])
-
         def rms(end):
-            d = [at(x) - e for x, e in exp if x <= min(end, t[-1])]
+            d = [interpolate(t, h, x) - e for x, e in exp if x <= min(end, t[-1])]
             return math.sqrt(sum(v * v for v in d) / len(d))
 
         cells = []

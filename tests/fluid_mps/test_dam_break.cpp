@@ -40,11 +40,7 @@ double relative_rms(const std::vector<std::pair<double, double>>& front,
   for (const auto& [T, Z] : data) {
     const double t = T - shift;
     if (T >= 3.0 || t < 0.0 || t > front.back().first) continue;
-    auto hi = std::lower_bound(front.begin(), front.end(), std::make_pair(t, -1e9));
-    auto lo = hi == front.begin() ? hi : hi - 1;
-    const double a = hi->first > lo->first ? (t - lo->first) / (hi->first - lo->first) : 0.0;
-    const double z = lo->second + a * (hi->second - lo->second);
-    sum += std::pow((z - Z) / Z, 2);
+    sum += std::pow((mpsfem::testing::interpolate(front, t) - Z) / Z, 2);
     ++count;
   }
   return std::sqrt(sum / count);

@@ -166,16 +166,14 @@ TEST(Sloshing, SwayedTankFollowsFaltinsensExperiment) {
     smooth[i] = {run[i].first, sum / (hi - lo)};
   }
   run.swap(smooth);
-  const auto at = [&](double t) {
-    auto hi = std::lower_bound(run.begin(), run.end(), std::make_pair(t, -1e9));
-    if (hi == run.begin()) return hi->second;
-    const auto lo = hi - 1;
-    return lo->second + (t - lo->first) / (hi->first - lo->first) * (hi->second - lo->second);
-  };
   double sum = 0.0, largest = 0.0;
   int n = 0;
-  for (const auto& [t, e] : data)
-    if (t <= end) sum += std::pow(at(t) - e, 2), largest = std::max(largest, std::fabs(e)), ++n;
+  for (const auto& [t, e] : data) {
+    if (t > end) continue;
+    sum += std::pow(mpsfem::testing::interpolate(run, t) - e, 2);
+    largest = std::max(largest, std::fabs(e));
+    ++n;
+  }
   const double rms = std::sqrt(sum / n);
   RecordProperty("rms_over_largest", std::to_string(rms / largest));
   EXPECT_LT(rms, 0.3 * largest);

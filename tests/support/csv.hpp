@@ -1,6 +1,7 @@
 #pragma once
 // Reads a CSV time series written by TimeSeries (header line, then numbers), and the measured
 // series of docs/reference.
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -48,6 +49,14 @@ inline std::vector<std::pair<double, double>> reference_points(const std::string
     data.emplace_back(t, std::stod(fields.back()));
   }
   return data;
+}
+
+// A time series' value at t (linear between its samples; t no later than its last sample).
+inline double interpolate(const std::vector<std::pair<double, double>>& series, double t) {
+  const auto hi = std::lower_bound(series.begin(), series.end(), std::make_pair(t, -1e300));
+  if (hi == series.begin()) return hi->second;
+  const auto lo = hi - 1;
+  return lo->second + (t - lo->first) / (hi->first - lo->first) * (hi->second - lo->second);
 }
 
 }  // namespace mpsfem::testing
