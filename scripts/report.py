@@ -313,7 +313,7 @@ def wall_pressure_section(data, to):
     lines = ["## Dam-break impact pressure on the downstream wall", "",
              "First impact: arrival (first P > 0.1), peak and the time from arrival to it; the "
              "quasi-static load's mean over 3.5 <= T < 5.5, the second impact's peak over 5.5 <= T "
-             "< 6.6; the run raw and averaged over 0.05 of T, its noise the RMS of half the "
+             "< 6.6; the run raw and averaged over 0.01 and 0.05 of T, its noise the RMS of half the "
              "step-to-step change over 3.5 <= T < 5.5.", "",
              "| probe | series | arrival | peak | rise | mean 3.5-5.5 | second peak | noise |",
              "|---|---|---|---|---|---|---|---|"]
@@ -328,7 +328,7 @@ def wall_pressure_section(data, to):
             T = [t * math.sqrt(g / H) for t in s["t"]]
             P = [p / (rho * g * H) for p in s["p_" + probe]]
             ax.plot(T, P, lw=0.6, label=n)
-            for label, w in (("raw", 0.0), ("0.05 average", 0.05)):
+            for label, w in (("raw", 0.0), ("0.01 average", 0.01), ("0.05 average", 0.05)):
                 st = impact_statistics(T, P, w)
                 if st:
                     lines.append(f"| {probe} | {n}, {label} | {st['arrival']:.2f} | {st['peak']:.2f} | "
