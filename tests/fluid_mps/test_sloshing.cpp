@@ -104,25 +104,19 @@ TEST(Sloshing, FreeSloshingKeepsLinearTheorysPeriod) {
   const double period = 2.0 * std::numbers::pi / std::sqrt(g * k * std::tanh(k * depth));
   const double end_of_sway = cfg.tank_motion().sway().cycles() * cfg.tank_motion().sway().period();
   const double left = cfg.fluid().gauges(0).x(), right = cfg.fluid().gauges(1).x();
-  std::vector<double> t, s;  // the antisymmetric surface elevation at the walls
+  std::vector<std::pair<double, double>> s;  // the antisymmetric surface elevation at the walls
   mpsfem::testing::run_fluid(cfg, solver, [&](const mps::Solver& f) {
     if (f.time() < end_of_sway) return;
-    t.push_back(f.time());
-    s.push_back(0.5 * (f.level(left) - f.level(right)));
+    s.emplace_back(f.time(), 0.5 * (f.level(left) - f.level(right)));
   });
-  // Averaged over 0.05 s (the gauges see single particles), and about its mean.
-  std::vector<double> smooth(s.size());
+  // Averaged over 0.05 s, and about its mean.
+  const auto averaged = mpsfem::testing::moving_average(s, 0.025);
+  std::vector<double> t(s.size()), smooth(s.size());
   double mean = 0.0;
-  for (double v : s) mean += v / s.size();
+  for (const auto& [time, v] : s) mean += v / s.size();
   for (std::size_t i = 0; i < s.size(); ++i) {
-    double sum = 0.0;
-    int count = 0;
-    for (std::size_t j = 0; j < s.size(); ++j)
-      if (std::fabs(t[j] - t[i]) <= 0.025) {
-        sum += s[j];
-        ++count;
-      }
-    smooth[i] = sum / count - mean;
+    t[i] = s[i].first;
+    smooth[i] = averaged[i].second - mean;
   }
   std::vector<double> crossings;
   for (std::size_t i = 0; i + 1 < smooth.size(); ++i)
@@ -156,16 +150,7 @@ TEST(Sloshing, SwayedTankFollowsFaltinsensExperiment) {
   std::vector<std::pair<double, double>> run;
   mpsfem::testing::run_fluid(
       cfg, solver, [&](const mps::Solver& f) { run.emplace_back(f.time(), f.level(x) - depth); });
-  // Averaged over 0.05 s (the gauge sees single particles; a wave probe reads a smooth surface).
-  std::vector<std::pair<double, double>> smooth(run.size());
-  for (std::size_t i = 0, lo = 0, hi = 0; i < run.size(); ++i) {
-    while (run[lo].first < run[i].first - 0.025) ++lo;
-    while (hi < run.size() && run[hi].first <= run[i].first + 0.025) ++hi;
-    double sum = 0.0;
-    for (std::size_t j = lo; j < hi; ++j) sum += run[j].second;
-    smooth[i] = {run[i].first, sum / (hi - lo)};
-  }
-  run.swap(smooth);
+  run = mpsfem::testing::moving_average(run, 0.025);  // over 0.05 s
   double sum = 0.0, largest = 0.0;
   int n = 0;
   for (const auto& [t, e] : data) {

@@ -59,4 +59,19 @@ inline double interpolate(const std::vector<std::pair<double, double>>& series, 
   return lo->second + (t - lo->first) / (hi->first - lo->first) * (hi->second - lo->second);
 }
 
+// Each sample replaced by the mean of the samples within half_width of it in time (the level
+// gauges see single particles; a wave probe reads a smooth surface).
+inline std::vector<std::pair<double, double>> moving_average(
+    const std::vector<std::pair<double, double>>& series, double half_width) {
+  std::vector<std::pair<double, double>> out(series.size());
+  for (std::size_t i = 0, lo = 0, hi = 0; i < series.size(); ++i) {
+    while (series[i].first - series[lo].first > half_width) ++lo;
+    while (hi < series.size() && series[hi].first - series[i].first <= half_width) ++hi;
+    double sum = 0.0;
+    for (std::size_t j = lo; j < hi; ++j) sum += series[j].second;
+    out[i] = {series[i].first, sum / static_cast<double>(hi - lo)};
+  }
+  return out;
+}
+
 }  // namespace mpsfem::testing
