@@ -69,7 +69,7 @@ int run(int argc, char** argv) {
     ++window_steps;
     if (solver.time() >= end * tenth / 10.0 * (1.0 - 1e-9)) {
       const double w = 1e6 / (fluid * static_cast<double>(window_steps));
-      const double listed = static_cast<double>(solver.neighbors().offsets().back());
+      const double listed = static_cast<double>(solver.neighbors().total());
       std::fprintf(stderr,
                    "| %.4f | %lu | %.2e | %.2f | %.2f | %.2f | %.2f | %.2f | %.1f | %.1f |\n",
                    solver.time(), window_steps, dt, window_wall * w, window.neighbors * w,

@@ -1,7 +1,10 @@
 #pragma once
-// Cell list and contiguous (CSR) neighbour lists, rebuilt every step and shared by every operator
-// of that step. Neighbours are stored within the largest radius (the Laplacian's); operators with
-// a smaller radius filter on distance. No allocation once the arrays have grown.
+// Cell list and contiguous neighbour lists, rebuilt every step and shared by every operator of
+// that step. Neighbours are stored within the largest radius (the Laplacian's); operators with a
+// smaller radius filter on distance. Each thread writes the lists of its block of particles in
+// place, into its own region of one array (regions are sized from the last build, with a
+// margin), so a particle's list is contiguous and the blocks need no copying; between regions
+// there is slack. No allocation once the arrays have grown.
 #include <algorithm>
 #include <cstdint>
 #include <vector>
@@ -18,16 +21,14 @@ class NeighborList {
                  const std::array<double, kDim>& upper);
   void build(const Particles& ps);
 
-  const std::int32_t* begin(std::size_t i) const { return index_.data() + offset_[i]; }
-  const std::int32_t* end(std::size_t i) const { return index_.data() + offset_[i + 1]; }
+  const std::int32_t* begin(std::size_t i) const { return index_.data() + start_[i]; }
+  const std::int32_t* end(std::size_t i) const { return begin(i) + length_[i]; }
+  std::size_t total() const;  // neighbours listed, over all particles
 
-  // The lists themselves, for restart files (the viscous term of the next step reads them).
-  const std::vector<std::int64_t>& offsets() const { return offset_; }
-  const std::vector<std::int32_t>& indices() const { return index_; }
-  void restore(std::vector<std::int64_t> offsets, std::vector<std::int32_t> indices) {
-    offset_ = std::move(offsets);
-    index_ = std::move(indices);
-  }
+  // The lists in compressed rows (offsets from 0, then the indices), for restart files (the
+  // viscous term of the next step reads them), and back.
+  void compact(std::vector<std::int64_t>& offsets, std::vector<std::int32_t>& indices) const;
+  void restore(const std::vector<std::int64_t>& offsets, std::vector<std::int32_t> indices);
 
   // Calls visit(j) for every particle in the cells around (x, y), as of the last build.
   template <class Visit>
@@ -50,10 +51,13 @@ class NeighborList {
   std::array<double, kDim> origin_{};
   int nx_ = 0, ny_ = 0;
   std::vector<std::int32_t> cell_start_, cell_particles_, particle_cell_;
-  std::vector<std::int64_t> offset_;
+  std::vector<std::int32_t> cursor_;  // counting sort's next slot per cell
+  std::vector<std::int64_t> start_;   // where each particle's list begins in index_
+  std::vector<std::int32_t> length_;  // and its length
   std::vector<std::int32_t> index_;
-  std::vector<std::int32_t> count_;
-  std::vector<std::vector<std::int32_t>> thread_index_;  // per thread: its particles' lists
+  std::vector<std::int64_t> region_;  // thread t writes index_[region_[t], region_[t + 1])
+  std::vector<std::int64_t> needed_;  // per thread: entries its block listed in the last pass
+  std::vector<std::vector<std::int32_t>> spare_;  // per thread: candidates past a full region
 };
 
 }  // namespace mpsfem::mps

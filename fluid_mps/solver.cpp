@@ -470,12 +470,11 @@ void Solver::save(CheckpointWriter& w) const {
                        [&](const char* name, const std::vector<double>& v) { w.put(name, v); });
   w.put("time", time_);
   w.put("steps", static_cast<double>(steps_));
-  std::vector<double> list(neighbors_.offsets().begin(), neighbors_.offsets().end());
-  w.put("neighbor_offsets", list);
-  list.assign(neighbors_.indices().begin(),
-              neighbors_.indices().begin() +
-                  (neighbors_.offsets().empty() ? 0 : neighbors_.offsets().back()));
-  w.put("neighbor_indices", list);
+  std::vector<std::int64_t> offsets;
+  std::vector<std::int32_t> indices;
+  neighbors_.compact(offsets, indices);
+  w.put("neighbor_offsets", std::vector<double>(offsets.begin(), offsets.end()));
+  w.put("neighbor_indices", std::vector<double>(indices.begin(), indices.end()));
 }
 
 void Solver::load(const CheckpointReader& r) {

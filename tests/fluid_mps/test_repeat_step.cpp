@@ -49,16 +49,18 @@ TEST(RepeatStep, GivesTheSameBitsWhateverWasTriedInBetween) {
   ASSERT_EQ(cfg.fluid().reorder_every(), 10);
   step(0.2);
   const std::vector<char> first = state_bytes(s);
-  const std::vector<std::int64_t> offsets = s.neighbors().offsets();
-  const std::vector<std::int32_t> indices = s.neighbors().indices();
+  std::vector<std::int64_t> offsets, offsets_again;
+  std::vector<std::int32_t> indices, indices_again;
+  s.neighbors().compact(offsets, indices);
   s.repeat_step();
   step(1.5);  // another motion tried in between
   EXPECT_NE(state_bytes(s), first);
   s.repeat_step();
   step(0.2);
   EXPECT_EQ(state_bytes(s), first);
-  EXPECT_EQ(s.neighbors().offsets(), offsets);
-  EXPECT_EQ(s.neighbors().indices(), indices);
+  s.neighbors().compact(offsets_again, indices_again);
+  EXPECT_EQ(offsets_again, offsets);
+  EXPECT_EQ(indices_again, indices);
   // The next step from the repeated one is the same as from the first: the lists and order
   // it starts from were given back too.
   step(0.2);
