@@ -33,57 +33,88 @@ inline double residual(const CsrMatrix& a, const std::vector<double>& x,
 
 // A graph Laplacian of the kept pairs plus the same Dirichlet part as A: symmetric positive
 // definite, and spectrally equivalent to A, so it preconditions A's conjugate gradients at a
-// fifth of the memory traffic per sweep. A row that would keep no diagonal keeps A's. Rows in
-// parallel, in two passes (count, then fill): the test |a_ij| < kDrop sqrt(a_ii a_jj) reads
-// |a_ij| s_i s_j < kDrop with s = 1 / sqrt(a_ii), one multiplication per entry.
-void Amg::sparsify(const CsrMatrix& a, CsrMatrix& kept) {
-  const auto n = static_cast<std::int64_t>(a.rows());
+// fifth of the memory traffic per sweep. A row that would keep no diagonal keeps A's. The test
+// |a_ij| < kDrop sqrt(a_ii a_jj) reads |a_ij| s_i s_j < kDrop with s = 1 / sqrt(a_ii), one
+// multiplication per entry. Whole rows come from the upper triangle: row i's part below the
+// diagonal is column i above it, in rows i - bandwidth < j < i, so each thread walks the rows of
+// its block and the bandwidth before it in order; each row then meets its entries in ascending
+// column order, as it would in a whole row. Two passes (count, then fill), rows in parallel.
+void Amg::sparsify(const CsrMatrix& u, std::size_t bandwidth, CsrMatrix& kept) {
+  const auto n = static_cast<std::int64_t>(u.rows());
   diagonal_.resize(n);
   scale_.resize(n);
+  lumped_.resize(n);
+  next_.resize(n);
   kept.row.resize(n + 1);
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
-    for (std::int64_t k = a.row[i]; k < a.row[i + 1]; ++k)
-      if (a.col[k] == i) diagonal_[i] = a.val[k];
+    diagonal_[i] = u.val[u.row[i]];
     scale_[i] = 1.0 / std::sqrt(diagonal_[i]);
   }
-  auto dropped = [&](std::int64_t i, std::int64_t k) {
-    const std::int32_t j = a.col[k];
-    return j != i && std::fabs(a.val[k]) * scale_[i] * scale_[j] < kDrop;
+  auto dropped = [&](std::int64_t row, std::int64_t col, float v) {
+    return std::fabs(v) * scale_[row] * scale_[col] < kDrop;
   };
-#pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < n; ++i) {
-    std::int64_t count = 0;
-    for (std::int64_t k = a.row[i]; k < a.row[i + 1]; ++k) count += !dropped(i, k);
-    kept.row[i + 1] = count;
+  // visit(row, column, value) for each entry of rows [lo, hi) below the diagonal, in ascending
+  // column order for each row; then for each above it.
+  auto below = [&](std::int64_t lo, std::int64_t hi, auto&& visit) {
+    for (std::int64_t j = std::max<std::int64_t>(0, lo - static_cast<std::int64_t>(bandwidth));
+         j < hi; ++j)
+      for (std::int64_t k = u.row[j] + 1; k < u.row[j + 1]; ++k) {
+        const std::int32_t i = u.col[k];
+        if (i >= hi) break;
+        if (i >= lo) visit(i, j, u.val[k]);
+      }
+  };
+  auto above = [&](std::int64_t lo, std::int64_t hi, auto&& visit) {
+    for (std::int64_t i = lo; i < hi; ++i)
+      for (std::int64_t k = u.row[i] + 1; k < u.row[i + 1]; ++k) visit(i, u.col[k], u.val[k]);
+  };
+#pragma omp parallel
+  {
+    const std::int64_t t = omp_get_thread_num(), nt = omp_get_num_threads();
+    const std::int64_t lo = n * t / nt, hi = n * (t + 1) / nt;
+    for (std::int64_t i = lo; i < hi; ++i) {
+      lumped_[i] = 0.0;
+      kept.row[i + 1] = 1;  // the diagonal
+    }
+    auto count = [&](std::int64_t i, std::int64_t j, float v) {
+      if (dropped(i, j, v))
+        lumped_[i] += v;
+      else
+        ++kept.row[i + 1];
+    };
+    below(lo, hi, count);
+    above(lo, hi, count);
   }
   kept.row[0] = 0;
   for (std::int64_t i = 0; i < n; ++i) kept.row[i + 1] += kept.row[i];
   kept.col.resize(kept.row[n]);
   kept.val.resize(kept.row[n]);
-#pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < n; ++i) {
-    double lumped = 0.0;
-    std::int64_t m = kept.row[i], diagonal = -1;
-    for (std::int64_t k = a.row[i]; k < a.row[i + 1]; ++k) {
-      if (dropped(i, k)) {
-        lumped += a.val[k];
-        continue;
-      }
-      if (a.col[k] == i) diagonal = m;
-      kept.col[m] = a.col[k];
-      kept.val[m++] = a.val[k];
+#pragma omp parallel
+  {
+    const std::int64_t t = omp_get_thread_num(), nt = omp_get_num_threads();
+    const std::int64_t lo = n * t / nt, hi = n * (t + 1) / nt;
+    auto fill = [&](std::int64_t i, std::int64_t j, float v) {
+      if (dropped(i, j, v)) return;
+      kept.col[next_[i]] = static_cast<std::int32_t>(j);
+      kept.val[next_[i]++] = v;
+    };
+    for (std::int64_t i = lo; i < hi; ++i) next_[i] = kept.row[i];
+    below(lo, hi, fill);
+    for (std::int64_t i = lo; i < hi; ++i) {
+      const double d = diagonal_[i] + lumped_[i];
+      kept.col[next_[i]] = static_cast<std::int32_t>(i);
+      kept.val[next_[i]++] = dominant_diagonal(d > 1e-12 * diagonal_[i] ? d : diagonal_[i]);
     }
-    const double d = kept.val[diagonal] + lumped;
-    kept.val[diagonal] = dominant_diagonal(d > 1e-12 * diagonal_[i] ? d : diagonal_[i]);
+    above(lo, hi, fill);
   }
 }
 
-void Amg::setup(const CsrMatrix& a) {
+void Amg::setup(const CsrMatrix& upper, std::size_t bandwidth) {
   // The hierarchy is rebuilt every step (the particles move) into the same Level objects, so
   // that after the first steps no level allocates.
   if (levels_.empty()) levels_.emplace_back();
-  sparsify(a, levels_[0].a);
+  sparsify(upper, bandwidth, levels_[0].a);
   used_ = 1;
   while (true) {
     Level& fine = levels_[used_ - 1];

@@ -14,21 +14,23 @@ namespace mpsfem::mps {
 
 class Amg {
  public:
-  void setup(const CsrMatrix& a);
+  // From the PPE's upper triangle (each row's diagonal first) and its bandwidth (the largest
+  // column - row + 1).
+  void setup(const CsrMatrix& upper, std::size_t bandwidth);
   // z = (V-cycle) r, from a zero initial guess. r and z are swapped in as the finest level's
   // right-hand side and solution (no copies); r is handed back as it came.
   void apply(std::vector<double>& r, std::vector<double>& z);
 
  private:
   struct Level {
-    CsrMatrix a;  // this level's matrix (level 0: a copy of the PPE)
+    CsrMatrix a;  // this level's matrix, whole rows (level 0: the PPE's nearest ring)
     std::vector<double> inverse_diagonal;
     std::vector<std::int32_t> aggregate;  // fine row -> coarse row
     // Fine rows by aggregate (ascending): restriction gathers, in the order a scatter adds.
     std::vector<std::int32_t> members, member_start;
     std::vector<double> x, b, r;  // solution, right-hand side, a Jacobi sweep's target
   };
-  void sparsify(const CsrMatrix& a, CsrMatrix& kept);
+  void sparsify(const CsrMatrix& upper, std::size_t bandwidth, CsrMatrix& kept);
   void build_coarse(Level& fine, Level& coarse);
   void cycle(std::size_t level);
 
@@ -47,6 +49,8 @@ class Amg {
   };
   std::vector<Rows> thread_rows_;
   std::vector<double> diagonal_, scale_;  // a_ii and 1 / sqrt(a_ii) of the PPE
+  std::vector<double> lumped_;            // per row: the dropped entries' sum
+  std::vector<std::int64_t> next_;        // per row: where its next kept entry goes
 };
 
 }  // namespace mpsfem::mps

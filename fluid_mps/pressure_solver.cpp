@@ -57,7 +57,8 @@ double dot(const std::vector<double>& a, const std::vector<double>& b) {
 // bandwidth of the row), which the owners of those rows add after a barrier, in thread order;
 // then each block is final, and the product returns x . y, summed as blocked_sum sums.
 double PressureSolver::multiply(const std::vector<double>& x, std::vector<double>& y) {
-  const std::size_t n = upper_.rows();
+  const CsrMatrix& a = *upper_;
+  const std::size_t n = a.rows();
   ThreadSums sums;
 #pragma omp parallel
   {
@@ -68,13 +69,13 @@ double PressureSolver::multiply(const std::vector<double>& x, std::vector<double
     std::fill(y.begin() + lo, y.begin() + hi, 0.0);
     for (std::size_t i = lo; i < hi; ++i) {
       const double xi = x[i];
-      std::int64_t k = upper_.row[i];
-      double s = upper_.val[k] * xi;  // the diagonal leads each row
-      for (++k; k < upper_.row[i + 1]; ++k) {
-        const std::size_t j = upper_.col[k];
-        const double a = upper_.val[k];
-        s += a * x[j];
-        (j < hi ? y[j] : spill[j - hi]) += a * xi;
+      std::int64_t k = a.row[i];
+      double s = a.val[k] * xi;  // the diagonal leads each row
+      for (++k; k < a.row[i + 1]; ++k) {
+        const std::size_t j = a.col[k];
+        const double aij = a.val[k];
+        s += aij * x[j];
+        (j < hi ? y[j] : spill[j - hi]) += aij * xi;
       }
       y[i] += s;
     }
@@ -97,41 +98,46 @@ PressureSolver::PressureSolver(config::Fluid::Preconditioner kind)
 
 PressureSolver::~PressureSolver() = default;
 
-void PressureSolver::factorize(const CsrMatrix& a) {
+void PressureSolver::factorize() {
+  const CsrMatrix& a = *upper_;
   const std::size_t n = a.rows();
   inverse_diagonal_.resize(n);
-  diagonal_.resize(n);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::int64_t k = a.row[i]; k < a.row[i + 1]; ++k)
-      if (a.col[k] == static_cast<std::int32_t>(i)) {
-        diagonal_[i] = k;
-        inverse_diagonal_[i] = 1.0 / a.val[k];
-      }
-  // The upper triangle with the diagonal (the tail of each sorted row) for the product.
-  upper_.row.resize(n + 1);
-  upper_.row[0] = 0;
-  bandwidth_ = 1;
+  std::size_t bandwidth = 1;
+#pragma omp parallel for schedule(static) reduction(max : bandwidth)
   for (std::size_t i = 0; i < n; ++i) {
-    upper_.row[i + 1] = upper_.row[i] + (a.row[i + 1] - diagonal_[i]);
-    bandwidth_ = std::max<std::size_t>(bandwidth_, a.col[a.row[i + 1] - 1] - i + 1);
+    inverse_diagonal_[i] = 1.0 / a.val[a.row[i]];
+    bandwidth = std::max<std::size_t>(bandwidth, a.col[a.row[i + 1] - 1] - i + 1);
   }
-  upper_.col.resize(upper_.row[n]);
-  upper_.val.resize(upper_.row[n]);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::copy(a.col.begin() + diagonal_[i], a.col.begin() + a.row[i + 1],
-              upper_.col.begin() + upper_.row[i]);
-    std::copy(a.val.begin() + diagonal_[i], a.val.begin() + a.row[i + 1],
-              upper_.val.begin() + upper_.row[i]);
-  }
+  bandwidth_ = bandwidth;
   spill_.resize(static_cast<std::size_t>(omp_get_max_threads()) * bandwidth_);
   if (kind_ == config::Fluid::JACOBI) return;
   if (amg_) {
-    amg_->setup(a);
+    amg_->setup(a, bandwidth_);
     return;
   }
-  lu_ = a;
+  // The whole matrix for IC(0), each row's columns ascending: a row's part below the diagonal
+  // is the column above it, gathered while the rows are walked in order (diagonal_ is each
+  // row's cursor until its own turn, and then stays on its diagonal).
+  lu_.row.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    lu_.row[i + 1] += a.row[i + 1] - a.row[i];
+    for (std::int64_t k = a.row[i] + 1; k < a.row[i + 1]; ++k) ++lu_.row[a.col[k] + 1];
+  }
+  for (std::size_t i = 0; i < n; ++i) lu_.row[i + 1] += lu_.row[i];
+  lu_.col.resize(lu_.row[n]);
+  lu_.val.resize(lu_.row[n]);
+  diagonal_.assign(lu_.row.begin(), lu_.row.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::copy(a.col.begin() + a.row[i], a.col.begin() + a.row[i + 1],
+              lu_.col.begin() + diagonal_[i]);
+    std::copy(a.val.begin() + a.row[i], a.val.begin() + a.row[i + 1],
+              lu_.val.begin() + diagonal_[i]);
+    for (std::int64_t k = a.row[i] + 1; k < a.row[i + 1]; ++k) {
+      const std::int64_t m = diagonal_[a.col[k]]++;
+      lu_.col[m] = static_cast<std::int32_t>(i);
+      lu_.val[m] = a.val[k];
+    }
+  }
   position_.assign(n, -1);
   // ILU(0), IKJ order; for a symmetric matrix this is IC(0) with U = D L^T.
   for (std::size_t i = 0; i < n; ++i) {
@@ -147,7 +153,7 @@ void PressureSolver::factorize(const CsrMatrix& a) {
       }
     }
     // A breakdown (non-positive pivot) falls back to the original diagonal for this row.
-    if (!(lu_.val[diagonal_[i]] > 0.0)) lu_.val[diagonal_[i]] = a.val[diagonal_[i]];
+    if (!(lu_.val[diagonal_[i]] > 0.0)) lu_.val[diagonal_[i]] = a.val[a.row[i]];
     for (std::int64_t k = begin; k < end; ++k) position_[lu_.col[k]] = -1;
   }
 }
@@ -176,16 +182,17 @@ void PressureSolver::precondition(std::vector<double>& r, std::vector<double>& z
   }
 }
 
-SolveStats PressureSolver::solve(const CsrMatrix& a, const std::vector<double>& b,
+SolveStats PressureSolver::solve(const CsrMatrix& upper, const std::vector<double>& b,
                                  std::vector<double>& x, double tolerance, int max_iterations) {
-  const std::size_t n = a.rows();
+  const std::size_t n = upper.rows();
+  upper_ = &upper;
   SolveStats stats;
   if (n == 0) {
     stats.converged = true;
     return stats;
   }
   const double start = wall_seconds();
-  factorize(a);
+  factorize();
   stats.setup_seconds = wall_seconds() - start;
   r_.resize(n);
   z_.resize(n);

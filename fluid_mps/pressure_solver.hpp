@@ -1,8 +1,8 @@
 #pragma once
-// The pressure Poisson equation's linear solve: a symmetric positive definite matrix in
-// compressed rows (column indices sorted in each row), preconditioned conjugate gradients with
-// algebraic multigrid, incomplete Cholesky IC(0) or Jacobi, warm-started from the previous
-// pressure; the product reads the upper triangle only.
+// The pressure Poisson equation's linear solve: a symmetric positive definite matrix given by
+// its upper triangle in compressed rows (each row's diagonal first, then its columns above the
+// diagonal, ascending), preconditioned conjugate gradients with algebraic multigrid, incomplete
+// Cholesky IC(0) or Jacobi, warm-started from the previous pressure.
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -50,22 +50,22 @@ class PressureSolver {
  public:
   explicit PressureSolver(config::Fluid::Preconditioner kind);
   ~PressureSolver();
-  // Solves A x = b from the initial guess in x.
-  SolveStats solve(const CsrMatrix& a, const std::vector<double>& b, std::vector<double>& x,
+  // Solves A x = b from the initial guess in x, A given by its upper triangle.
+  SolveStats solve(const CsrMatrix& upper, const std::vector<double>& b, std::vector<double>& x,
                    double tolerance, int max_iterations);
 
  private:
-  void factorize(const CsrMatrix& a);
+  void factorize();
   void precondition(std::vector<double>& r, std::vector<double>& z);      // r comes back unchanged
   double multiply(const std::vector<double>& x, std::vector<double>& y);  // y = A x; x . y
 
   config::Fluid::Preconditioner kind_;
-  // IC(0) in its ILU(0) form: unit lower L and upper U = D L^T on A's pattern.
+  const CsrMatrix* upper_ = nullptr;  // the matrix of the current solve
+  // IC(0) in its ILU(0) form: unit lower L and upper U = D L^T on A's whole pattern.
   CsrMatrix lu_;
   std::vector<std::int64_t> diagonal_;  // position of each row's diagonal in lu_
   std::vector<std::int32_t> position_;  // scratch: column -> position in the current row
   std::vector<double> inverse_diagonal_;
-  CsrMatrix upper_;            // the upper triangle with the diagonal, for the product
   std::size_t bandwidth_ = 1;  // largest column - row + 1
   std::vector<double> spill_;  // per thread: scatter past its block of rows
   std::vector<double> r_, z_, p_, q_;

@@ -229,12 +229,13 @@ void Solver::assemble_ppe(double dt) {
   ppe_.row.resize(rows + 1);
   rhs_.resize(rows);
   unknowns_.resize(rows);
-  // Row sizes first: the diagonal plus every unknown neighbour within the Laplacian radius.
+  // The matrix is symmetric: only its upper triangle is stored. Row sizes first: the diagonal
+  // plus every unknown neighbour within the Laplacian radius with a later row.
 #pragma omp parallel for schedule(static)
   for (std::int32_t row = 0; row < rows; ++row) {
     std::int64_t count = 1;
     for_each_within(ps_, neighbors_, particle_of_row_[row], model_.re_lap,
-                    [&](std::int32_t j, const Vec&, double, double) { count += row_of_[j] >= 0; });
+                    [&](std::int32_t j, const Vec&, double, double) { count += row_of_[j] > row; });
     ppe_.row[row + 1] = count;
   }
   ppe_.row[0] = 0;
@@ -252,7 +253,8 @@ void Solver::assemble_ppe(double dt) {
 #pragma omp parallel for schedule(static)
   for (std::int32_t row = 0; row < rows; ++row) {
     const std::size_t i = particle_of_row_[row];
-    std::int64_t k = ppe_.row[row];
+    const std::int64_t begin = ppe_.row[row] + 1, end = ppe_.row[row + 1];
+    std::int64_t k = begin;
     double diag = 0.0;
     // Eq. 6 coefficients (or the higher-order Laplacian's); ghosts are not in the PPE (their
     // pressure is interpolated afterwards).
@@ -261,15 +263,14 @@ void Solver::assemble_ppe(double dt) {
                       if (ps_.kind[j] == Kind::Ghost) return;
                       const float a = static_cast<float>(model_.ppe_coefficient(r, w));
                       diag += a;  // the sum of the stored coefficients: row sums stay exact
-                      if (row_of_[j] >= 0) {
+                      if (row_of_[j] > row) {
                         ppe_.col[k] = row_of_[j];
                         ppe_.val[k++] = -a;
                       }
                     });
-    ppe_.col[k] = row;
-    ppe_.val[k] = dominant_diagonal(diag);
+    ppe_.col[begin - 1] = row;
+    ppe_.val[begin - 1] = dominant_diagonal(diag);
     // Sort the row by column (insertion sort: rows are short and nearly sorted).
-    const std::int64_t begin = ppe_.row[row], end = ppe_.row[row + 1];
     for (std::int64_t a = begin + 1; a < end; ++a) {
       const std::int32_t c = ppe_.col[a];
       const float v = ppe_.val[a];

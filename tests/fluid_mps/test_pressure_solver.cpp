@@ -47,6 +47,20 @@ CsrMatrix mps_laplacian(int side) {
   return a;
 }
 
+// What the solver takes: each row's diagonal, then its columns above it.
+CsrMatrix upper_triangle(const CsrMatrix& a) {
+  CsrMatrix u;
+  for (std::size_t i = 0; i < a.rows(); ++i) {
+    for (std::int64_t k = a.row[i]; k < a.row[i + 1]; ++k)
+      if (a.col[k] >= static_cast<std::int32_t>(i)) {
+        u.col.push_back(a.col[k]);
+        u.val.push_back(a.val[k]);
+      }
+    u.row.push_back(static_cast<std::int64_t>(u.col.size()));
+  }
+  return u;
+}
+
 std::vector<double> times(const CsrMatrix& a, const std::vector<double>& x) {
   std::vector<double> y(a.rows(), 0.0);
   for (std::size_t i = 0; i < a.rows(); ++i)
@@ -68,7 +82,7 @@ SolveStats solve(int side, config::Fluid::Preconditioner kind, double* error) {
   const std::vector<double> exact = field(side), b = times(a, exact);
   std::vector<double> x(exact.size(), 0.0);
   PressureSolver solver(kind);
-  const SolveStats stats = solver.solve(a, b, x, 1e-10, 5000);
+  const SolveStats stats = solver.solve(upper_triangle(a), b, x, 1e-10, 5000);
   double e = 0.0, m = 0.0;
   for (std::size_t i = 0; i < x.size(); ++i) {
     e = std::max(e, std::fabs(x[i] - exact[i]));
