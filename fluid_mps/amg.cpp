@@ -41,16 +41,13 @@ inline double residual(const CsrMatrix& a, const std::vector<double>& x,
 // column order, as it would in a whole row. Two passes (count, then fill), rows in parallel.
 void Amg::sparsify(const CsrMatrix& u, std::size_t bandwidth, CsrMatrix& kept) {
   const auto n = static_cast<std::int64_t>(u.rows());
-  diagonal_.resize(n);
   scale_.resize(n);
   lumped_.resize(n);
   next_.resize(n);
   kept.row.resize(n + 1);
 #pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < n; ++i) {
-    diagonal_[i] = u.val[u.row[i]];
-    scale_[i] = 1.0 / std::sqrt(diagonal_[i]);
-  }
+  for (std::int64_t i = 0; i < n; ++i)
+    scale_[i] = 1.0 / std::sqrt(static_cast<double>(u.val[u.row[i]]));
   auto dropped = [&](std::int64_t row, std::int64_t col, float v) {
     return std::fabs(v) * scale_[row] * scale_[col] < kDrop;
   };
@@ -102,9 +99,9 @@ void Amg::sparsify(const CsrMatrix& u, std::size_t bandwidth, CsrMatrix& kept) {
     for (std::int64_t i = lo; i < hi; ++i) next_[i] = kept.row[i];
     below(lo, hi, fill);
     for (std::int64_t i = lo; i < hi; ++i) {
-      const double d = diagonal_[i] + lumped_[i];
+      const double a_ii = u.val[u.row[i]], d = a_ii + lumped_[i];
       kept.col[next_[i]] = static_cast<std::int32_t>(i);
-      kept.val[next_[i]++] = dominant_diagonal(d > 1e-12 * diagonal_[i] ? d : diagonal_[i]);
+      kept.val[next_[i]++] = dominant_diagonal(d > 1e-12 * a_ii ? d : a_ii);
     }
     above(lo, hi, fill);
   }
@@ -125,8 +122,10 @@ void Amg::setup(const CsrMatrix& upper, std::size_t bandwidth) {
       for (std::int64_t k = fine.a.row[i]; k < fine.a.row[i + 1]; ++k)
         if (fine.a.col[k] == static_cast<std::int32_t>(i))
           fine.inverse_diagonal[i] = 1.0 / fine.a.val[k];
-    fine.x.resize(n);
-    fine.b.resize(n);
+    if (used_ > 1) {  // the finest level's solution and right-hand side are apply's vectors
+      fine.x.resize(n);
+      fine.b.resize(n);
+    }
     fine.r.resize(n);
     if (n <= kCoarsest) break;
     if (levels_.size() == used_) levels_.emplace_back();
@@ -149,13 +148,12 @@ void Amg::build_coarse(Level& fine, Level& coarse) {
   auto strong = [&](std::size_t i, std::int64_t k, double row_max) {
     return a.col[k] != static_cast<std::int32_t>(i) && -a.val[k] >= kStrength * row_max;
   };
-  row_max_.assign(n, 0.0);
-  std::vector<double>& row_max = row_max_;
+  row_max_.assign(n, 0.0f);
+  std::vector<float>& row_max = row_max_;
 #pragma omp parallel for schedule(static) if (n > kParallelRows)
   for (std::size_t i = 0; i < n; ++i)
     for (std::int64_t k = a.row[i]; k < a.row[i + 1]; ++k)
-      if (a.col[k] != static_cast<std::int32_t>(i))
-        row_max[i] = std::max(row_max[i], -static_cast<double>(a.val[k]));
+      if (a.col[k] != static_cast<std::int32_t>(i)) row_max[i] = std::max(row_max[i], -a.val[k]);
   // Pass 1: a free row whose strong neighbours are all free seeds an aggregate with them.
   fine.aggregate.assign(n, -1);
   std::int32_t count = 0;
@@ -281,7 +279,7 @@ void Amg::cycle(std::size_t l) {
 
 void Amg::apply(std::vector<double>& r, std::vector<double>& z) {
   Level& top = levels_[0];
-  z.resize(top.x.size());
+  z.resize(top.a.rows());
   top.b.swap(r);
   top.x.swap(z);  // the cycle writes every entry of x before it reads one
   cycle(0);

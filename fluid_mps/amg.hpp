@@ -39,7 +39,7 @@ class Amg {
   Eigen::MatrixXd dense_;      // the coarsest matrix
   Eigen::LLT<Eigen::MatrixXd> coarsest_;
   std::vector<std::int32_t> cursor_;
-  std::vector<double> row_max_;
+  std::vector<float> row_max_;  // per row: its largest off-diagonal magnitude
   // One thread's block of a Galerkin product's rows, before they are copied into place, and
   // where each coarse column of the row being summed sits in them.
   struct Rows {
@@ -48,9 +48,9 @@ class Amg {
     std::vector<std::int64_t> length;  // entries of each row of the block
   };
   std::vector<Rows> thread_rows_;
-  std::vector<double> diagonal_, scale_;  // a_ii and 1 / sqrt(a_ii) of the PPE
-  std::vector<double> lumped_;            // per row: the dropped entries' sum
-  std::vector<std::int64_t> next_;        // per row: where its next kept entry goes
+  std::vector<double> scale_;       // 1 / sqrt(a_ii) of the PPE
+  std::vector<double> lumped_;      // per row: the dropped entries' sum
+  std::vector<std::int64_t> next_;  // per row: where its next kept entry goes
 };
 
 }  // namespace mpsfem::mps

@@ -101,16 +101,18 @@ PressureSolver::~PressureSolver() = default;
 void PressureSolver::factorize() {
   const CsrMatrix& a = *upper_;
   const std::size_t n = a.rows();
-  inverse_diagonal_.resize(n);
   std::size_t bandwidth = 1;
 #pragma omp parallel for schedule(static) reduction(max : bandwidth)
-  for (std::size_t i = 0; i < n; ++i) {
-    inverse_diagonal_[i] = 1.0 / a.val[a.row[i]];
+  for (std::size_t i = 0; i < n; ++i)
     bandwidth = std::max<std::size_t>(bandwidth, a.col[a.row[i + 1] - 1] - i + 1);
-  }
   bandwidth_ = bandwidth;
   spill_.resize(static_cast<std::size_t>(omp_get_max_threads()) * bandwidth_);
-  if (kind_ == config::Fluid::JACOBI) return;
+  if (kind_ == config::Fluid::JACOBI) {
+    inverse_diagonal_.resize(n);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) inverse_diagonal_[i] = 1.0 / a.val[a.row[i]];
+    return;
+  }
   if (amg_) {
     amg_->setup(a, bandwidth_);
     return;

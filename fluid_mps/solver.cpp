@@ -383,10 +383,11 @@ void Solver::correct(double dt) {
 void Solver::reorder_fluid() {
   neighbors_.cell_order(ps_, ps_.first_fluid, ps_.size(), order_);
   const std::size_t first = ps_.first_fluid, count = order_.size();
-  reorder_buffer_.resize(count);
+  std::vector<double>& buffer = scratch_[0];  // free between the step's phases
   for_each_state_field(ps_, [&](const char*, std::vector<double>& v) {
-    for (std::size_t k = 0; k < count; ++k) reorder_buffer_[k] = v[order_[k]];
-    std::copy(reorder_buffer_.begin(), reorder_buffer_.end(), v.begin() + first);
+    for (std::size_t k = 0; k < count; ++k) buffer[k] = v[order_[k]];
+    std::copy(buffer.begin(), buffer.begin() + static_cast<std::ptrdiff_t>(count),
+              v.begin() + first);
   });
   // kind, surface and parents are uniform over the fluid range, or recomputed each step.
 }

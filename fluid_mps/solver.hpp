@@ -120,7 +120,6 @@ class Solver {
   std::vector<double> body_reference_;  // positions of the body particles at t = 0
   std::vector<double> body_normals_;    // current normals of the interface particles
   std::vector<std::int32_t> order_;
-  std::vector<double> reorder_buffer_;
   SolveStats stats_;
   StepTimes times_;
   const TankMotion tank_;         // gravity, and the tank's own motion as a body force
