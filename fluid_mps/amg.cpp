@@ -13,8 +13,8 @@ constexpr std::size_t kCoarsest = 100;   // rows solved directly
 constexpr double kStrength = 0.5;        // strong: |a_ij| >= kStrength max_k |a_ik|
 constexpr double kOmega = 0.6;           // Jacobi damping
 constexpr int kSweeps = 2;               // pre- and post-smoothing sweeps
-constexpr double kOverCorrection = 2.0;  // plain aggregation under-corrects smooth errors
-// The V-cycle runs on the PPE's nearest ring only: entries with |a_ij| >= kDrop sqrt(a_ii a_jj)
+constexpr double kOverCorrection = 1.6;  // plain aggregation under-corrects smooth errors
+// The cycle runs on the PPE's nearest ring only: entries with |a_ij| >= kDrop sqrt(a_ii a_jj)
 // (the 8 nearest of the 48 lattice neighbours of the 4.01 l0 Laplacian), the rest lumped onto
 // the diagonal so that row sums, and with them the smooth modes' null space, are kept.
 constexpr double kDrop = 0.04;
@@ -125,6 +125,7 @@ void Amg::setup(const CsrMatrix& upper, std::size_t bandwidth) {
     if (used_ > 1) {  // the finest level's solution and right-hand side are apply's vectors
       fine.x.resize(n);
       fine.b.resize(n);
+      fine.y.resize(n);
     }
     fine.r.resize(n);
     if (n <= kCoarsest) break;
@@ -271,6 +272,17 @@ void Amg::cycle(std::size_t l) {
     C.b[I] = s;
   }
   cycle(l + 1);
+  if (l + 2 < used_) {
+    // The W-cycle's second visit, on what the first left of the coarse residual (a direct
+    // solve leaves none): the correction then no longer degrades with the number of levels.
+    C.y.swap(C.x);
+#pragma omp parallel for schedule(static) if (coarse_rows > kParallelRows)
+    for (std::size_t I = 0; I < coarse_rows; ++I) C.r[I] = residual(C.a, C.y, C.b, I);
+    C.b.swap(C.r);
+    cycle(l + 1);
+#pragma omp parallel for schedule(static) if (coarse_rows > kParallelRows)
+    for (std::size_t I = 0; I < coarse_rows; ++I) C.x[I] += C.y[I];
+  }
 #pragma omp parallel for schedule(static) if (n > kParallelRows)
   for (std::size_t i = 0; i < n; ++i)
     L.x[i] += kOverCorrection * C.x[L.aggregate[i]];  // prolongation

@@ -2,8 +2,9 @@
 // Algebraic multigrid preconditioner for the PPE, built on the matrix's nearest ring (the rest
 // lumped onto the diagonal): plain aggregation of strongly connected particles, Galerkin coarse
 // matrices, damped Jacobi smoothing (parallel), and a dense Cholesky solve on the coarsest
-// level. One symmetric V-cycle is applied per conjugate-gradient iteration, so the iteration
-// count stays flat as the resolution grows.
+// level. One symmetric W-cycle (each coarse level visited twice per visit of the level above)
+// is applied per conjugate-gradient iteration, so the iteration count stays flat as the
+// resolution, and with it the number of levels, grows.
 #include <Eigen/Dense>
 #include <cstdint>
 #include <vector>
@@ -17,7 +18,7 @@ class Amg {
   // From the PPE's upper triangle (each row's diagonal first) and its bandwidth (the largest
   // column - row + 1).
   void setup(const CsrMatrix& upper, std::size_t bandwidth);
-  // z = (V-cycle) r, from a zero initial guess. r and z are swapped in as the finest level's
+  // z = (W-cycle) r, from a zero initial guess. r and z are swapped in as the finest level's
   // right-hand side and solution (no copies); r is handed back as it came.
   void apply(std::vector<double>& r, std::vector<double>& z);
 
@@ -28,7 +29,8 @@ class Amg {
     std::vector<std::int32_t> aggregate;  // fine row -> coarse row
     // Fine rows by aggregate (ascending): restriction gathers, in the order a scatter adds.
     std::vector<std::int32_t> members, member_start;
-    std::vector<double> x, b, r;  // solution, right-hand side, a Jacobi sweep's target
+    // Solution, right-hand side, a Jacobi sweep's target, the first of two visits' solution.
+    std::vector<double> x, b, r, y;
   };
   void sparsify(const CsrMatrix& upper, std::size_t bandwidth, CsrMatrix& kept);
   void build_coarse(Level& fine, Level& coarse);
