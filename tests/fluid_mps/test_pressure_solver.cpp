@@ -128,14 +128,20 @@ TEST(PressureSolver, EveryPreconditionerRecoversTheExactPressure) {
 
 // Multigrid's defining property: the iteration count does not grow with the resolution, while
 // incomplete Cholesky's grows like the lattice side (here 4x the side: about 2x, at least 1.5x).
+// The W-cycle's count does not grow with the number of levels either: no more iterations on
+// 320 x 320 (5 levels) than on 40 x 40 (2). Measured 19 / 18 / 18 at sides 40 / 160 / 320 on two
+// threads (the test passes on one too); the V-cycle took 20 / 19 / 22 and fails it.
 TEST(PressureSolver, MultigridIterationsDoNotGrowWithTheResolution) {
   double error = 0.0;
   const int amg_coarse = solve(40, config::Fluid::ALGEBRAIC_MULTIGRID, &error).iterations;
   const int amg_fine = solve(160, config::Fluid::ALGEBRAIC_MULTIGRID, &error).iterations;
   EXPECT_LT(error, 1e-5);
+  const int amg_finest = solve(320, config::Fluid::ALGEBRAIC_MULTIGRID, &error).iterations;
+  EXPECT_LT(error, 1e-5);
   const int ic_coarse = solve(40, config::Fluid::INCOMPLETE_CHOLESKY, &error).iterations;
   const int ic_fine = solve(160, config::Fluid::INCOMPLETE_CHOLESKY, &error).iterations;
-  EXPECT_LE(amg_fine, amg_coarse * 5 / 4 + 1) << amg_coarse << " -> " << amg_fine;
+  EXPECT_LE(amg_fine, amg_coarse) << amg_coarse << " -> " << amg_fine;
+  EXPECT_LE(amg_finest, amg_coarse) << amg_coarse << " -> " << amg_finest;
   EXPECT_GE(ic_fine * 2, ic_coarse * 3) << ic_coarse << " -> " << ic_fine;
 }
 
