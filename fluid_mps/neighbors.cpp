@@ -91,7 +91,12 @@ void NeighborList::build(const Particles& ps) {
     }
     if (!overflow) return;
     for (int t = 0; t < nt; ++t) region_[t + 1] = region_[t] + needed_[t] + needed_[t] / 8 + 64;
-    if (index_.size() < static_cast<std::size_t>(region_[nt])) index_.resize(region_[nt]);
+    if (index_.size() < static_cast<std::size_t>(region_[nt])) {
+      // The repeated pass rewrites every list: free the old array before the larger one is
+      // made, rather than copy it and hold both at once.
+      std::vector<std::int32_t>().swap(index_);
+      index_.resize(region_[nt]);
+    }
   }
 }
 
