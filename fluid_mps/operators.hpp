@@ -98,21 +98,27 @@ inline double number_density_rate_divergence(const Particles& ps, const Neighbor
 
 // Xu, Stansby & Laurence 2009's shifting direction sum (rbar / r)^2 (r_i - r_j) / r over the
 // support (rbar: the mean neighbour distance): zero on a regular lattice, pointing away from
-// crowded neighbours (a particle moved off its site is pushed back).
-inline Vec shifting_direction(const Particles& ps, const NeighborList& nl, std::size_t i,
-                              double re) {
-  double rbar = 0.0;
+// crowded neighbours (a particle moved off its site is pushed back). rbar^2 is common to every
+// term, so one pass gathers it, the sum and Eq. 11's asymmetry vector (the shift's surface test).
+inline Vec shifting_direction(const Particles& ps, const NeighborList& nl, std::size_t i, double re,
+                              double n0, Vec& asymmetry) {
+  double r_sum = 0.0;
   int count = 0;
-  for_each_within(ps, nl, i, re, [&](std::int32_t, const Vec&, double r, double) {
-    rbar += r;
-    ++count;
-  });
   Vec R{};
-  if (count == 0) return R;
-  rbar /= count;
-  for_each_within(ps, nl, i, re, [&](std::int32_t, const Vec& dx, double r, double) {
-    for (int d = 0; d < kDim; ++d) R[d] -= rbar * rbar / (r * r * r) * dx[d];  // dx = r_j - r_i
+  asymmetry = {};
+  for_each_within(ps, nl, i, re, [&](std::int32_t, const Vec& dx, double r, double w) {
+    r_sum += r;
+    ++count;
+    const double r3 = r * r * r;
+    for (int d = 0; d < kDim; ++d) {
+      R[d] -= dx[d] / r3;  // dx = r_j - r_i
+      asymmetry[d] += dx[d] / r * w;
+    }
   });
+  for (int d = 0; d < kDim; ++d) asymmetry[d] *= kDim / n0;
+  if (count == 0) return R;
+  const double rbar = r_sum / count;
+  for (int d = 0; d < kDim; ++d) R[d] *= rbar * rbar;
   return R;
 }
 

@@ -593,12 +593,11 @@ void Solver::shift(double dt) {
   for (std::size_t i = ps_.first_fluid; i < n; ++i) {
     for (int d = 0; d < kDim; ++d) scratch_[d][i] = 0.0;
     if (ps_.surface[i]) continue;
-    Vec R = shifting_direction(ps_, neighbors_, i, model_.re_small);
     // Near the free surface (a support a quarter as lopsided as a surface particle's, Eq. 11's
-    // asymmetry) only the part of the shift along the surface is kept (Lind et al. 2012), so
+    // asymmetry F) only the part of the shift along the surface is kept (Lind et al. 2012), so
     // that particles are not pushed up into the surface.
     Vec F;
-    number_density(ps_, neighbors_, i, model_.re_small, model_.n0_small, F);
+    Vec R = shifting_direction(ps_, neighbors_, i, model_.re_small, model_.n0_small, F);
     double f2 = 0.0, along = 0.0;
     for (int d = 0; d < kDim; ++d) f2 += F[d] * F[d];
     if (f2 > 0.0625 * model_.f0 * model_.f0) {

@@ -228,14 +228,16 @@ TEST(Operators, NumberDensityRateIsTheTimeDerivativeOfEq9) {
 TEST(Operators, ShiftingDirectionIsZeroOnTheLatticeAndRestoresADisplacedParticle) {
   const Model m = lattice_model(fluid());
   Lattice l = lattice(6, m.re_lap);
-  const Vec R0 = shifting_direction(l.ps, l.nl, l.centre, m.re_small);
+  Vec f;
+  const Vec R0 = shifting_direction(l.ps, l.nl, l.centre, m.re_small, m.n0_small, f);
+  EXPECT_NEAR(std::hypot(f[0], f[1]), 0.0, 1e-12);
   EXPECT_NEAR(R0[0], 0.0, 1e-12);
   EXPECT_NEAR(R0[1], 0.0, 1e-12);
   // Moved by (0.2, -0.1) l0 off its site: pushed back, against the displacement.
   l.ps.r[0][l.centre] += 0.2 * kL0;
   l.ps.r[1][l.centre] -= 0.1 * kL0;
   l.nl.build(l.ps);
-  const Vec R = shifting_direction(l.ps, l.nl, l.centre, m.re_small);
+  const Vec R = shifting_direction(l.ps, l.nl, l.centre, m.re_small, m.n0_small, f);
   EXPECT_LT(R[0] * 0.2 + R[1] * -0.1, 0.0);
   EXPECT_LT(R[0], 0.0);
   EXPECT_GT(R[1], 0.0);
