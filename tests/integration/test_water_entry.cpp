@@ -125,9 +125,9 @@ double windowed_slam_peak(const Columns& s, double l0) {
 
 // Pressure noise: past the slam (0.2 < s/D < 0.7) the fluid's own force on the body (before the
 // coupler's relaxation) changes from step to step by less than a quarter of its mean, and no
-// step is unloaded (8 mm: 12.5% and none measured, on one and on two threads; 10.0% with Eq. 4's
-// gradient, and with divergence_relaxation = 0.5 48% of the mean, the over-corrected projection
-// flipping the pressure next to the body).
+// step is unloaded (8 mm: 13.2% and none measured, on one and on two threads, with particle
+// shifting, 12.4% without; 10.0% with Eq. 4's gradient, and with divergence_relaxation = 0.5 48% of
+// the mean, the over-corrected projection flipping the pressure next to the body).
 void expect_steady_load(const Result& r) {
   const auto& t = r.fluid.at("t");
   const auto& f = r.fluid.at("fy_cylinder");
@@ -219,8 +219,8 @@ double largest_flattening(const Columns& s) {
 // Table 3's shell at E = 1 GPa of frames and of plane elements (one layer of incompatible-mode
 // quads: no beam assumption): it compresses vertically and widens horizontally, subcycling below
 // its own limit (Eqs. 21-22), and the two element families agree on the flattening, the largest
-// radial displacement and the depth within 3% (measured: 12.0 / 12.0 mm, 7.09 / 7.09 mm,
-// 94.6 / 94.2 mm, within 0.5%, on one and on two threads).
+// radial displacement and the depth within 3% (measured: 12.0 / 12.0 mm, 7.09 / 7.10 mm,
+// 95.2 / 95.3 mm, within 0.5%, on one and on two threads).
 TEST(WaterEntryElastic, ShellOfFramesDeformsLikeTheShellOfPlaneElements) {
   const Result frames = run("water_entry_elastic_e1_frame_coarse", "structure_fem");
   const Result plane = run("water_entry_elastic_e1_plane_coarse", "structure_fem");
@@ -278,8 +278,8 @@ TEST(WaterEntryElastic, LargestRadialDisplacementFallsLikeTheInverseSquareRootOf
 }
 
 // The rigid limit: a steel shell (E = 200 GPa) of the rigid cylinder's mass, through
-// structure_fem, penetrates like structure_rigid's cylinder to 2% from 20 ms on (at most 0.44%,
-// 0.5 mm, measured), and stays round (0.13 mm, against 12 mm at E = 1 GPa).
+// structure_fem, penetrates like structure_rigid's cylinder to 2% from 20 ms on (at most 0.57%,
+// 0.6 mm, measured), and stays round (0.13 mm, against 12 mm at E = 1 GPa).
 TEST(WaterEntryElastic, SteelShellEntersLikeTheRigidCylinder) {
   const Result shell = run("water_entry_elastic_e200_frame_coarse", "structure_fem");
   const Result rigid = run("water_entry_rigid_half_buoyant_coarse", "structure_rigid");
@@ -306,11 +306,12 @@ TEST(WaterEntryElastic, SteelShellEntersLikeTheRigidCylinder) {
 // aside outweighs it, and the paper's staggered step lets its load swing from step to step past
 // the slam (mean change 0.59 of the mean load, measured). The implicit scheme (IQN-ILS with the
 // defaults) iterates each step to a consistent interface: the change falls to 0.20, at 4.2
-// iterations a step (two steps, at first contact, at the 30-iteration limit), and the entry
-// itself is the same (depth 88.1 against 87.3 mm, largest radial displacement 24.9 against
-// 25.2 mm; measured on one and on two threads). Regression ceilings: the implicit change below 0.3
-// and below half the explicit one, at most 5 iterations a step on average and 3 steps at the limit;
-// depth within 5% and radial displacement within 10% of the explicit run's.
+// iterations a step (3.96 with particle shifting, one step at first contact at the 30-iteration
+// limit), and the entry itself is the same (depth 88.3 against 88.2 mm, largest radial
+// displacement 24.9 against 25.2 mm; measured on one and on two threads). Regression ceilings: the
+// implicit change below 0.3 and below half the explicit one, at most 5 iterations a step on average
+// and 3 steps at the limit; depth within 5% and radial displacement within 10% of the explicit
+// run's.
 double load_swing(const Columns& c) {
   const auto& f = c.at("fy_fluid");
   const auto peak = std::max_element(f.begin(), f.end()) - f.begin();
