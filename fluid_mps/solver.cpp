@@ -31,10 +31,10 @@ Solver::Solver(const config::Case& cfg, Scene scene)
   for (const config::Rectangle& w : cfg.fluid().water())
     height = std::max(height, w.upper().y() - cfg.fluid().tank().lower().y());
   reference_speed_ = std::sqrt(2.0 * std::hypot(cfg.gravity().x(), cfg.gravity().y()) * height);
-  const double body_speed =
-      std::hypot(cfg.body().initial_velocity().x(), cfg.body().initial_velocity().y());
-  runaway_speed_ = cfg.fluid().max_velocity() > 0.0 ? cfg.fluid().max_velocity()
-                                                    : 10.0 * std::max(reference_speed_, body_speed);
+  scene_speed_ = std::max(reference_speed_, std::hypot(cfg.body().initial_velocity().x(),
+                                                       cfg.body().initial_velocity().y()));
+  runaway_speed_ =
+      cfg.fluid().max_velocity() > 0.0 ? cfg.fluid().max_velocity() : 10.0 * scene_speed_;
   neighbors_.configure(model_.re_lap, scene_.lower, scene_.upper);
   for (auto& s : scratch_) s.resize(ps_.size());
   row_of_.resize(ps_.size());
@@ -56,6 +56,13 @@ double Solver::max_speed() const {
     u2 = std::max(u2, s);
   }
   return std::sqrt(u2);
+}
+
+double Solver::steps_per(double time, double dt) const {
+  // time is in l0 / U; a scene with nothing to set U (no gravity, no body speed) takes Eq. 8's
+  // weights at 1, unrelaxed
+  return scene_speed_ > 0.0 ? dt * scene_speed_ / (time * model_.l0)
+                            : std::numeric_limits<double>::infinity();
 }
 
 double Solver::stable_dt() const {
@@ -244,11 +251,17 @@ void Solver::assemble_ppe(double dt) {
   ppe_.val.resize(ppe_.row[rows]);
 
   // The Laplacian (negated, so that the matrix is positive definite) and the mixed source of Eq. 8,
-  // its divergence part relaxed by fluid.divergence_relaxation (per step) or over
-  // fluid.divergence_relaxation_time (per unit time).
-  const double tau = f.divergence_relaxation_time();
-  const double rho = f.density(), gamma = f.gamma(),
-               alpha = tau > 0 ? std::min(1.0, dt / tau) : f.divergence_relaxation();
+  // with its two weights per step where the case gives them, else per unit time. A step takes the
+  // velocity divergence to D = (1 - alpha) D* + gamma e / dt, e = (n - n0) / n0 and de/dt = -D:
+  // with alpha = dt / tau and gamma = (dt / tau_n)^2 that is a step of the damped oscillator
+  // e'' = -e' / tau - e / tau_n^2, whose rates do not depend on the step.
+  const double rho = f.density(),
+               alpha = f.has_divergence_relaxation()
+                           ? f.divergence_relaxation()
+                           : std::min(1.0, steps_per(f.divergence_relaxation_time(), dt)),
+               gamma = f.has_gamma()
+                           ? f.gamma()
+                           : std::min(1.0, std::pow(steps_per(f.density_relaxation_time(), dt), 2));
   const bool number_density_rate = f.source_divergence() == config::Fluid::NUMBER_DENSITY_RATE;
 #pragma omp parallel for schedule(static)
   for (std::int32_t row = 0; row < rows; ++row) {

@@ -81,6 +81,8 @@ class Solver {
   unsigned long steps() const { return steps_; }
 
  private:
+  // dt over a relaxation time of Eq. 8's source given in l0 / U.
+  double steps_per(double time, double dt) const;
   // The pressure at interface particle k carried out to its wetted face.
   double face_pressure(std::size_t k, const TankMotion::Frame& frame) const;
   void explicit_step(double dt);
@@ -124,6 +126,7 @@ class Solver {
   StepTimes times_;
   const TankMotion tank_;         // gravity, and the tank's own motion as a body force
   double reference_speed_ = 0.0;  // sqrt(2 g H), H the height of the tallest water block
+  double scene_speed_ = 0.0;      // U: the larger of reference_speed_ and the body's initial speed
   double runaway_speed_ = 0.0;    // a fluid particle faster than this stops the run
   double time_ = 0.0;
   unsigned long steps_ = 0;

@@ -51,9 +51,14 @@ std::string type_of(const pb::FieldDescriptor& f) {
   return f.is_repeated() ? "repeated " + t : t;
 }
 
-std::string default_of(const pb::FieldDescriptor& f) {
+// f from the descriptor set; g the same field of the compiled-in schema, whose options the program
+// knows.
+std::string default_of(const pb::FieldDescriptor& f, const pb::FieldDescriptor& g) {
   if (f.is_repeated() || f.message_type()) return "";
-  if (!f.has_default_value()) return "required";
+  if (!f.has_default_value())
+    return g.options().HasExtension(mpsfem::config::unset)
+               ? g.options().GetExtension(mpsfem::config::unset)
+               : "required";
   switch (f.cpp_type()) {
     case pb::FieldDescriptor::CPPTYPE_DOUBLE: {
       char buf[32];
@@ -99,7 +104,7 @@ void section(const pb::Descriptor& d, const pb::Descriptor& generated, std::ostr
     std::string meaning = comment(f);
     if (const pb::OneofDescriptor* o = f.real_containing_oneof())
       meaning = "one of `" + o->name() + "`: " + meaning;
-    out << "| `" << f.name() << "` | " << type_of(f) << " | " << default_of(f) << " | "
+    out << "| `" << f.name() << "` | " << type_of(f) << " | " << default_of(f, g) << " | "
         << mpsfem::schema_unit(g) << " | " << (range ? range->text : "") << " | " << meaning
         << " |\n";
   }
@@ -140,13 +145,17 @@ int main(int argc, char** argv) {
   std::vector<const pb::Descriptor*> order;
   std::set<const pb::Descriptor*> seen;
   collect(*root, order, seen);
-  std::cout << "# Case file reference\n\n"
-               "Generated from `proto/case.proto` by `proto/case_reference.cpp` at build time; "
-               "a test keeps this\npage equal to what the build generates. A case is one file of "
-               "protobuf text format\n(message `Case`, below), in SI units. *required*: the field "
-               "has no default and must be\ngiven where its section is used. A range is checked "
-               "by the case loader for every value a case\ngives (round brackets exclude the "
-               "end). Unit `l0`: in multiples of `fluid.l0`.\n";
+  std::cout
+      << "# Case file reference\n\n"
+         "Generated from `proto/case.proto` by `proto/case_reference.cpp` at build time; "
+         "a test keeps this\npage equal to what the build generates. A case is one file of "
+         "protobuf text format\n(message `Case`, below), in SI units. *required*: the field "
+         "has no default and must be\ngiven where its section is used (where it may be left "
+         "out, the "
+         "column says what that means). A range is checked "
+         "by the case loader for every value a case\ngives (round brackets exclude the "
+         "end). Unit `l0`: in multiples of `fluid.l0`; `l0/U`: of `fluid.l0` over the scene's "
+         "speed U\n(see `divergence_relaxation_time`).\n";
   for (const pb::Descriptor* d : order) {
     // Naming Case links the compiled schema in (and with it every message Case refers to).
     const pb::Descriptor* generated =

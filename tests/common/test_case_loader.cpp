@@ -214,6 +214,12 @@ TEST(CaseLoader, TwoWaysOfSettingTheRelaxationAreRefused) {
                    "ways of setting one relaxation; give one"),
             std::string::npos)
       << e;
+  const std::string g = error_of(
+      replace(kGood, "  l0: 0.01\n", "  l0: 0.01\n  gamma: 0.01\n  density_relaxation_time: 2\n"));
+  EXPECT_NE(g.find(":7: fluid.gamma: and fluid.density_relaxation_time are two ways of setting one "
+                   "relaxation; give one"),
+            std::string::npos)
+      << g;
 }
 
 TEST(CaseLoader, MissingFileIsAClearError) {

@@ -106,6 +106,7 @@ TEST(Hydrostatic, HigherOrderLaplacianOnTheGradientSupportHoldsStillWaterUnrelax
     f.set_laplacian_form(config::Fluid::HIGHER_ORDER);
     f.set_laplacian_radius(2.1);
     f.set_divergence_relaxation(1.0);
+    f.set_gamma(0.01);
   });
   EXPECT_NEAR(record.error, 0.0, 0.02);
   EXPECT_LT(record.flip, 0.01);
