@@ -366,9 +366,10 @@ def resolution_section(data, entry, to):
         l0 = case_value(data[n], "l0")
         wall = os.path.join(data[n], "coupler_series.csv")
         if l0 and case_name(data[n]) and os.path.exists(wall):
-            groups.setdefault(case_name(data[n]), []).append((l0, n, sum(series(wall)["step_seconds"])))
+            key = (case_name(data[n]), case_value(data[n], "max_dt"))  # a step study is not one of l0
+            groups.setdefault(key, []).append((l0, n, sum(series(wall)["step_seconds"])))
     lines = []
-    for name, runs in groups.items():
+    for (name, _), runs in groups.items():
         if len({l0 for l0, _, _ in runs}) < 3:
             continue
         runs.sort(reverse=True)
@@ -399,6 +400,57 @@ def resolution_section(data, entry, to):
         png = f"resolution_{name}.png"
         finish(fig, ax, os.path.join(to, png), "wall time (s)", "penetration error (%, against the extrapolation)")
         lines += [f"![resolution]({png})", ""]
+    return lines
+
+
+def load_flip(run, s):
+    """Half the mean step-to-step change of the fluid's own force on the body, over its mean, once
+    the body is a tenth of its diameter deep: the projection's flip from step to step."""
+    path = os.path.join(run, "fluid_series.csv")
+    f = series(path) if os.path.exists(path) else {}
+    force = next((f[k] for k in f if k.startswith("fy_")), None)
+    if not force:
+        return float("nan")
+    deep = [interpolate(s["t"], s["penetration"], t) > 0.1 * D for t in f["t"]]
+    past = [v for v, d in zip(force, deep) if d]
+    if len(past) < 3:
+        return float("nan")
+    change = sum(abs(b - a) for a, b in zip(past, past[1:])) / (len(past) - 1)
+    return 0.5 * change / (sum(abs(v) for v in past) / len(past))
+
+
+def step_section(data, entry, to):
+    """Runs of one case at one l0 and several coupling.max_dt: whether the run has converged in
+    time. For each step the windowed slam peak and the penetration at the end, each against the
+    run at twice the step, and the load's flip."""
+    groups = {}
+    for n, s in entry.items():
+        dt, l0 = case_value(data[n], "max_dt"), case_value(data[n], "l0")
+        if dt and l0 and case_name(data[n]):
+            groups.setdefault((case_name(data[n]), l0), []).append((dt, n))
+    lines = []
+    for (name, l0), runs in groups.items():
+        if len({dt for dt, _ in runs}) < 2:
+            continue
+        runs.sort(reverse=True)
+        lines += [f"## Step study: {name}, l0 = {1e3 * l0:g} mm", "",
+                  "| max_dt (s) | coupling steps | windowed slam peak Cs | change | penetration at the end (m) | change | load flip past s/D = 0.1 |",
+                  "|---|---|---|---|---|---|---|"]
+        fig, ax = plt.subplots(figsize=(5, 3.5))
+        last = None
+        for dt, n in runs:
+            s = entry[n]
+            w = windowed(s, s["cd"], contact_window(data[n], s))
+            peak, depth = w["cs"][slam_peak(w)], s["penetration"][-1]
+            change = (f"{100 * (peak / last[0] - 1):+.1f}% | {depth:.4f} | {100 * (depth / last[1] - 1):+.1f}%"
+                      if last else f" | {depth:.4f} | ")
+            lines.append(f"| {dt:g} | {len(s['t']) - 1} | {peak:.3f} | {change} | {load_flip(data[n], s):.3f} |")
+            last = (peak, depth)
+            ax.plot([p / D for p in w["penetration"]], w["cs"], label=f"max_dt {dt:g} s")
+        ax.set_xlim(0, SLAM)
+        png = f"step_{name}_{1e3 * l0:g}mm.png"
+        finish(fig, ax, os.path.join(to, png), "s / D", "Cs, windowed over l0 / V0")
+        lines += ["", f"![step study]({png})", ""]
     return lines
 
 
@@ -592,6 +644,7 @@ def main(argv):
 
     lines += water_entry_section(data, entry, to)
     lines += resolution_section(data, entry, to)
+    lines += step_section(data, entry, to)
 
     rings = {n: s for n, s in entry.items() if "d_vertical" in s}
     if rings:

@@ -51,7 +51,7 @@ TEST(DamBreak, SurgeFrontFollowsTheExperiment) {
   ASSERT_GE(data.size(), 8u) << "reference data not found beside the repository";
   const double rms = relative_rms(surge_front(), data, 0.0);
   RecordProperty("relative_rms", std::to_string(rms));
-  // A regression ceiling, not a check against the experiment: 9.08% measured on one and on two
+  // A regression ceiling, not a check against the experiment: 9.07% measured on one and on two
   // threads (9.03% with Eq. 4's gradient). Koshizuka & Oka's front falls behind the run's more
   // and more (0.03 of T at T = 0.8, 0.36 at T = 2.7) where Martin & Moyce's keeps one lead (next
   // test; docs/validation.md), so a raw RMS mixes the experiments' start with their speed; 10%
@@ -61,8 +61,8 @@ TEST(DamBreak, SurgeFrontFollowsTheExperiment) {
 
 // Martin & Moyce's larger column (a = 2.25 in) runs at the run's speed once their later start
 // is taken out: the best shift of their time axis leaves an RMS under the 3% issue 16 asks,
-// a check against the experiment with 1.3 points of margin over the 1.70% measured on one and
-// on two threads (best shift +0.186; 1.06-1.19% at 4 and 2 mm with +0.27-0.28). The shift is a
+// a check against the experiment with 1.3 points of margin over the 1.64% measured on one and
+// on two threads (best shift +0.185; 1.0-1.2% at 4 and 2 mm with +0.26-0.28). The shift is a
 // start delay of the experiment, so it must be positive, and below 0.4 (20 ms at that scale).
 TEST(DamBreak, SurgeFrontKeepsMartinAndMoyceSpeedAfterTheirStart) {
   const auto data = mpsfem::testing::reference_points("dam_break_martin_moyce_1952.csv", "2.25");
@@ -83,13 +83,13 @@ TEST(DamBreak, SurgeFrontKeepsMartinAndMoyceSpeedAfterTheirStart) {
 // Lobovsky et al.'s dam break at H / 40: the pressure on the end wall at their sensors P1, P3 and
 // P4 (3, 30 and 80 mm above the floor) against their measurement, in T = t sqrt(g/H) and P = p /
 // (rho g H). Checks against the experiment: the front strikes the wall within 0.25 of T of their
-// impact at P1 (T = 2.43; measured +0.16 here on one and on two threads, +0.05 at H / 80); while
+// impact at P1 (T = 2.43; measured +0.13 here on one and on two threads, +0.05 at H / 80); while
 // the water piles up against the wall (3.5 <= T < 5.5) the load on the wall's lowest 80 mm, the
-// trapezoidal integral of the three sensors' means, is within 10% of theirs (measured -2.5% on
-// two threads, -2.4% on one; -11.5% without particle shifting), and each sensor's mean within 25%
-// (P1 +15.2%, P3 +2.1%, P4 -21.3% on two threads, +15.8%, +2.0%, -21.3% on one; at H / 80 +11.8%,
-// -5.6%, -9.4%). A regression ceiling: P1's step-to-step noise there stays below 0.05 (0.021 and
-// 0.018 measured). docs/validation.md has the finer runs.
+// trapezoidal integral of the three sensors' means, is within 10% of theirs (measured -2.3% on
+// two threads, -3.3% on one; -11.5% without particle shifting), and each sensor's mean within 25%
+// (P1 +15.3%, P3 +2.7%, P4 -21.8% on two threads, +14.6%, +1.5%, -22.4% on one; at H / 80, with
+// Eq. 8's weights per step, +11.8%, -5.6%, -9.4%). A regression ceiling: P1's step-to-step noise
+// there stays below 0.05 (0.019 and 0.020 measured). docs/validation.md has the finer runs.
 TEST(DamBreak, WallPressureFollowsLobovsky) {
   const char* sensors[] = {"P1", "P3", "P4"};
   const std::string file = mpsfem::testing::case_path("dam_break_lobovsky_coarse");

@@ -41,13 +41,14 @@ TEST(Hydrostatic, PressureIsRhoGhAndTheSurfaceStaysFlat) {
   mps::Solver solver(cfg, mps::build_scene(cfg, file));
   const double l0 = cfg.fluid().l0();
   const ProbeRecord record = run_and_probe(cfg, solver);
-  // Against theory, rho g h, within 5% (measured 2026-12-18, particle shifting on: +0.55% on one
-  // thread, +0.56% on two; +0.54% without shifting).
+  // Against theory, rho g h, within 5% (measured 2026-12-18, Eq. 8's weights per unit time:
+  // +0.54% on one and on two threads; +0.56% with the weights per step, +0.54% also without
+  // particle shifting).
   RecordProperty("pressure_error", std::to_string(record.error));
   EXPECT_NEAR(record.error, 0.0, 0.05);
   // Steady from step to step: half the change between successive steps, RMS, stays under 2% of
-  // rho g h (0.24% measured on one and two threads, 0.22% without shifting; with Eq. 4's gradient
-  // 0.17%, 0.50% with
+  // rho g h (0.25% measured on one and two threads, 0.24% with the weights per step, 0.22% also
+  // without shifting; with Eq. 4's gradient 0.17%, 0.50% with
   // divergence_relaxation = 0.5, and with the paper's unrelaxed source, divergence_relaxation = 1,
   // the probe flipped by 3.7% every step and the bottom particles by 20%).
   RecordProperty("pressure_flip", std::to_string(record.flip));
@@ -73,7 +74,8 @@ TEST(Hydrostatic, PressureIsRhoGhAndTheSurfaceStaysFlat) {
     above = mean;
   }
   // Flat surface: the second-highest particle of each column (one stray spray particle aside)
-  // lies within l0 of every other column's (0.31 l0 measured on one and on two threads).
+  // lies within l0 of every other column's (0.41-0.42 l0 measured on one and on two threads, 0.31
+  // l0 with the weights per step).
   std::vector<double> tops;
   for (auto& [c, ys] : columns) {
     std::sort(ys.begin(), ys.end());
@@ -99,7 +101,7 @@ ProbeRecord still_tank_with(const std::function<void(config::Fluid&)>& option) {
 // relaxation of the source in still water: the paper's source (divergence_relaxation 1), where
 // Eq. 6 on its 4.01 l0 flips by 4.9% (with Eq. 4's gradient). Against rho g h within 2% (+1.04%
 // measured on one and on two threads, +1.12% without particle shifting; -0.14% with Eq. 4's
-// gradient); the flip below 1% (0.50-0.51% on one and two threads, 0.40% without shifting; 0.26%
+// gradient); the flip below 1% (0.50% on one and two threads, 0.40% without shifting; 0.26%
 // with Eq. 4's).
 TEST(Hydrostatic, HigherOrderLaplacianOnTheGradientSupportHoldsStillWaterUnrelaxed) {
   const ProbeRecord record = still_tank_with([](config::Fluid& f) {
@@ -113,8 +115,9 @@ TEST(Hydrostatic, HigherOrderLaplacianOnTheGradientSupportHoldsStillWaterUnrelax
 }
 
 // Khayyer & Gotoh's corrective matrix on the default gradient keeps still water at rho g h: within
-// 3% (-1.37% measured on one and on two threads, -1.26% without particle shifting; +0.56%
-// uncorrected), its flip below 0.5% of rho g h, issue 16's bound (0.32-0.33%; 0.24% uncorrected).
+// 3% (-1.35% / -1.33% measured on one / two threads, -1.37% with Eq. 8's weights per step, -1.26%
+// also without particle shifting; +0.54% uncorrected), its flip below 0.5% of rho g h, issue 16's
+// bound (0.36-0.38%; 0.25% uncorrected).
 TEST(Hydrostatic, CorrectedGradientHoldsStillWater) {
   const ProbeRecord record =
       still_tank_with([](config::Fluid& f) { f.set_gradient_correction(true); });

@@ -85,7 +85,7 @@ void expect_between_momentum_bounds(const Columns& s, double mass) {
   EXPECT_GT(checked, 5);
 }
 
-// KFBI (Eq. 26) loses under 1% of the fluid's force (0.31% measured on the rigid cylinder, 0.32%
+// KFBI (Eq. 26) loses under 1% of the fluid's force (0.31% measured on the rigid cylinder, 0.45%
 // on the E = 1 GPa shell integrated along its segments as structure_fem does; 0.31-0.46% with
 // Eq. 4's gradient and pointwise sums), checked on every
 // coupling step with a load above 10 N, of which there must be `loaded` at least (of 250 in a
@@ -125,7 +125,7 @@ double windowed_slam_peak(const Columns& s, double l0) {
 
 // Pressure noise: past the slam (0.2 < s/D < 0.7) the fluid's own force on the body (before the
 // coupler's relaxation) changes from step to step by less than a quarter of its mean, and no
-// step is unloaded (8 mm: 9.3% and none measured, on one and on two threads; 13.2% with Eq. 8's
+// step is unloaded (8 mm: 9.1% and none measured, on one and on two threads; 13.2% with Eq. 8's
 // weights per step instead of per unit time, 10.0% with Eq. 4's gradient, and with
 // divergence_relaxation = 0.5 48% of the mean, the over-corrected projection flipping the
 // pressure next to the body).
@@ -162,8 +162,8 @@ TEST(WaterEntryRigid, HalfBuoyantCylinderSlowsAsMomentumTheoryBrackets) {
   EXPECT_GE(std::count_if(cd.begin(), cd.end(), [&](double c) { return c > 0.5 * peak; }), 3);
   // The windowed slam peak (docs/validation.md) lies below Wagner's 2 pi, the upper bound of any
   // average of the slam, and above half von Karman's pi: at 8 mm the window (2.7 ms) outlasts
-  // the slam's rise and starts one l0 before contact, which averages the peak down (2.07 on one
-  // and on two threads, measured; at 2 mm 3.68, between pi and 2 pi).
+  // the slam's rise and starts one l0 before contact, which averages the peak down (2.05 on one
+  // and on two threads, measured; at 2 mm 3.39, between pi and 2 pi).
   RecordProperty("depth_mm", std::to_string(1e3 * r.structure.at("penetration").back()));
   const double windowed = windowed_slam_peak(r.structure, 0.008);
   RecordProperty("windowed_slam_peak", std::to_string(windowed));
@@ -179,8 +179,9 @@ TEST(WaterEntryRigid, NeutralBuoyantCylinderPenetratesDeeper) {
 }
 
 // At constant speed the water's momentum is the added mass's, m_a(s) V: the impulse of the load
-// up to s/D = 0.1 lies between von Karman's and 1.25 times Wagner's (measured: 0.79 Wagner, 0.99
-// with divergence_relaxation = 0.5; the paper's unrelaxed source gives 1.27 and fails). Past the
+// up to s/D = 0.1 lies between von Karman's and 1.25 times Wagner's (measured: 0.71 Wagner on one
+// and on two threads; 0.79 measured before with Eq. 8's weights per step, 0.99 with
+// divergence_relaxation = 0.5; the paper's unrelaxed source gives 1.27 and fails). Past the
 // slam the drag never vanishes: every step carries a load (the unrelaxed source leaves 6 of them
 // without).
 TEST(WaterEntryRigid, ForcedEntryImpulseIsTheAddedMassMomentum) {
@@ -221,8 +222,8 @@ double largest_flattening(const Columns& s) {
 // Table 3's shell at E = 1 GPa of frames and of plane elements (one layer of incompatible-mode
 // quads: no beam assumption): it compresses vertically and widens horizontally, subcycling below
 // its own limit (Eqs. 21-22), and the two element families agree on the flattening, the largest
-// radial displacement and the depth within 3% (measured: 11.67 / 11.68 mm, 6.84 / 6.83 mm,
-// 99.3 / 98.9 mm, within 0.4%, on one and on two threads).
+// radial displacement and the depth within 3% (measured: 11.65 / 11.65 mm, 6.81 / 6.80 mm,
+// 103.0 / 103.1 mm, within 0.2%, on one and on two threads).
 TEST(WaterEntryElastic, ShellOfFramesDeformsLikeTheShellOfPlaneElements) {
   const Result frames = run("water_entry_elastic_e1_frame_coarse", "structure_fem");
   const Result plane = run("water_entry_elastic_e1_plane_coarse", "structure_fem");
@@ -252,7 +253,7 @@ TEST(WaterEntryElastic, ShellOfFramesDeformsLikeTheShellOfPlaneElements) {
 // answers like a struck oscillator: amplitude I / (m omega) with omega ~ sqrt(E), the largest
 // radial displacement ~ E^-1/2. Across the coarse stiffness series (Fig. 13: E = 0.1, 0.2, 0.5,
 // 0.9, 1 GPa) the least-squares slope of log(displacement) against log(E) lies within 0.15 of
-// -1/2 (-0.554 measured on one and on two threads), and the displacement falls with E at every
+// -1/2 (-0.556 measured on one and on two threads), and the displacement falls with E at every
 // step (2 mm: slopes -0.59 and -0.42 over the soft and stiff halves, docs/validation.md).
 TEST(WaterEntryElastic, LargestRadialDisplacementFallsLikeTheInverseSquareRootOfE) {
   const std::vector<std::pair<double, std::string>> series = {
@@ -280,8 +281,8 @@ TEST(WaterEntryElastic, LargestRadialDisplacementFallsLikeTheInverseSquareRootOf
 }
 
 // The rigid limit: a steel shell (E = 200 GPa) of the rigid cylinder's mass, through
-// structure_fem, penetrates like structure_rigid's cylinder to 2% from 20 ms on (at most 0.40%
-// measured), and stays round (0.11 mm, against 12 mm at E = 1 GPa).
+// structure_fem, penetrates like structure_rigid's cylinder to 2% from 20 ms on (at most 0.42%
+// measured), and stays round (0.10 mm, against 12 mm at E = 1 GPa).
 TEST(WaterEntryElastic, SteelShellEntersLikeTheRigidCylinder) {
   const Result shell = run("water_entry_elastic_e200_frame_coarse", "structure_fem");
   const Result rigid = run("water_entry_rigid_half_buoyant_coarse", "structure_rigid");
@@ -306,12 +307,12 @@ TEST(WaterEntryElastic, SteelShellEntersLikeTheRigidCylinder) {
 
 // The soft shell (E = 0.1 GPa) is the strongly coupled one of the series: the water it pushes
 // aside outweighs it, and the paper's staggered step lets its load swing from step to step past
-// the slam (mean change 0.26 of the mean load, measured; 0.59 with Eq. 8's weights per step
+// the slam (mean change 0.30 of the mean load, measured; 0.59 with Eq. 8's weights per step
 // instead of per unit time). The implicit scheme (IQN-ILS with the defaults) iterates each step to
-// a consistent interface: the change falls to 0.15, at 4.1 iterations a step (one step at first
-// contact at the 30-iteration limit), and the entry itself is the same (depth 92.6 against 91.9
-// mm, largest radial displacement 24.5 mm in both; measured on one and on two threads).
-// Regression ceilings: the implicit change below 0.2 and below 0.7 of the explicit one, at most 5
+// a consistent interface: the change falls to 0.14, at 4.0 iterations a step (two steps at first
+// contact at the 30-iteration limit), and the entry itself is the same (depth 91.2 against 91.4
+// mm, largest radial displacement 24.8 against 24.5 mm; measured on one and on two threads).
+// Regression ceilings: the implicit change below 0.2 and below 0.6 of the explicit one, at most 5
 // iterations a step on average and 3 steps at the limit; depth within 5% and radial displacement
 // within 10% of the explicit run's.
 double load_swing(const Columns& c) {
@@ -357,7 +358,7 @@ TEST(WaterEntryElastic, ImplicitCouplingQuietsTheSoftShellsLoad) {
   RecordProperty("radial_mm", std::to_string(1e3 * largest_radial(exp.structure)) + " " +
                                   std::to_string(1e3 * largest_radial(imp.structure)));
   EXPECT_LT(swing_imp, 0.2);
-  EXPECT_LT(swing_imp, 0.7 * swing_exp);
+  EXPECT_LT(swing_imp, 0.6 * swing_exp);
   EXPECT_LE(mean, 5.0);
   EXPECT_LE(at_limit, 3);
   const double depth = exp.structure.at("penetration").back();
