@@ -171,15 +171,6 @@ void check_fluid(const Checker& c, const Section& fluid, bool coupled) {
   c.require(fluid, "density");
   c.require(fluid, "l0");
   const auto& f = static_cast<const config::Fluid&>(*fluid.msg);
-  if (f.has_divergence_relaxation() && f.has_divergence_relaxation_time())
-    c.fail(Checker::line_of(
-               fluid, fluid.msg->GetDescriptor()->FindFieldByName("divergence_relaxation"), -1),
-           fluid.path + ".divergence_relaxation",
-           "and fluid.divergence_relaxation_time are two ways of setting one relaxation; give one");
-  if (f.has_gamma() && f.has_density_relaxation_time())
-    c.fail(Checker::line_of(fluid, fluid.msg->GetDescriptor()->FindFieldByName("gamma"), -1),
-           fluid.path + ".gamma",
-           "and fluid.density_relaxation_time are two ways of setting one relaxation; give one");
   for (int i = 0; i < c.count(fluid, "probes"); ++i) {
     const Section probe = c.element(fluid, "probes", i);
     c.require(probe, "name");

@@ -59,10 +59,10 @@ double Solver::max_speed() const {
 }
 
 double Solver::steps_per(double time, double dt) const {
-  // time is in l0 / U; a scene with nothing to set U (no gravity, no body speed) takes Eq. 8's
-  // weights at 1, unrelaxed
-  return scene_speed_ > 0.0 ? dt * scene_speed_ / (time * model_.l0)
-                            : std::numeric_limits<double>::infinity();
+  // time is in l0 / U; 0, or a scene with nothing to set U (no gravity, no body speed), leaves
+  // the per-step weights
+  return time > 0.0 && scene_speed_ > 0.0 ? dt * scene_speed_ / (time * model_.l0)
+                                          : std::numeric_limits<double>::infinity();
 }
 
 double Solver::stable_dt() const {
@@ -251,17 +251,14 @@ void Solver::assemble_ppe(double dt) {
   ppe_.val.resize(ppe_.row[rows]);
 
   // The Laplacian (negated, so that the matrix is positive definite) and the mixed source of Eq. 8,
-  // with its two weights per step where the case gives them, else per unit time. A step takes the
-  // velocity divergence to D = (1 - alpha) D* + gamma e / dt, e = (n - n0) / n0 and de/dt = -D:
-  // with alpha = dt / tau and gamma = (dt / tau_n)^2 that is a step of the damped oscillator
+  // with its two weights per unit time below their per-step ceilings. A step takes the velocity
+  // divergence to D = (1 - alpha) D* + gamma e / dt, e = (n - n0) / n0 and de/dt = -D: with
+  // alpha = dt / tau and gamma = (dt / tau_n)^2 that is a step of the damped oscillator
   // e'' = -e' / tau - e / tau_n^2, whose rates do not depend on the step.
   const double rho = f.density(),
-               alpha = f.has_divergence_relaxation()
-                           ? f.divergence_relaxation()
-                           : std::min(1.0, steps_per(f.divergence_relaxation_time(), dt)),
-               gamma = f.has_gamma()
-                           ? f.gamma()
-                           : std::min(1.0, std::pow(steps_per(f.density_relaxation_time(), dt), 2));
+               alpha = std::min(f.divergence_relaxation(),
+                                steps_per(f.divergence_relaxation_time(), dt)),
+               gamma = std::min(f.gamma(), std::pow(steps_per(f.density_relaxation_time(), dt), 2));
   const bool number_density_rate = f.source_divergence() == config::Fluid::NUMBER_DENSITY_RATE;
 #pragma omp parallel for schedule(static)
   for (std::int32_t row = 0; row < rows; ++row) {

@@ -51,14 +51,9 @@ std::string type_of(const pb::FieldDescriptor& f) {
   return f.is_repeated() ? "repeated " + t : t;
 }
 
-// f from the descriptor set; g the same field of the compiled-in schema, whose options the program
-// knows.
-std::string default_of(const pb::FieldDescriptor& f, const pb::FieldDescriptor& g) {
+std::string default_of(const pb::FieldDescriptor& f) {
   if (f.is_repeated() || f.message_type()) return "";
-  if (!f.has_default_value())
-    return g.options().HasExtension(mpsfem::config::unset)
-               ? g.options().GetExtension(mpsfem::config::unset)
-               : "required";
+  if (!f.has_default_value()) return "required";
   switch (f.cpp_type()) {
     case pb::FieldDescriptor::CPPTYPE_DOUBLE: {
       char buf[32];
@@ -104,7 +99,7 @@ void section(const pb::Descriptor& d, const pb::Descriptor& generated, std::ostr
     std::string meaning = comment(f);
     if (const pb::OneofDescriptor* o = f.real_containing_oneof())
       meaning = "one of `" + o->name() + "`: " + meaning;
-    out << "| `" << f.name() << "` | " << type_of(f) << " | " << default_of(f, g) << " | "
+    out << "| `" << f.name() << "` | " << type_of(f) << " | " << default_of(f) << " | "
         << mpsfem::schema_unit(g) << " | " << (range ? range->text : "") << " | " << meaning
         << " |\n";
   }
@@ -150,9 +145,7 @@ int main(int argc, char** argv) {
          "Generated from `proto/case.proto` by `proto/case_reference.cpp` at build time; "
          "a test keeps this\npage equal to what the build generates. A case is one file of "
          "protobuf text format\n(message `Case`, below), in SI units. *required*: the field "
-         "has no default and must be\ngiven where its section is used (where it may be left "
-         "out, the "
-         "column says what that means). A range is checked "
+         "has no default and must be\ngiven where its section is used. A range is checked "
          "by the case loader for every value a case\ngives (round brackets exclude the "
          "end). Unit `l0`: in multiples of `fluid.l0`; `l0/U`: of `fluid.l0` over the scene's "
          "speed U\n(see `divergence_relaxation_time`).\n";

@@ -206,22 +206,6 @@ TEST(CaseSchema, IntervalsParseAndTheirEndsCount) {
     EXPECT_FALSE(mpsfem::parse_interval(bad)) << bad;
 }
 
-TEST(CaseLoader, TwoWaysOfSettingTheRelaxationAreRefused) {
-  const std::string e = error_of(replace(kGood, "  l0: 0.01\n",
-                                         "  l0: 0.01\n  divergence_relaxation: 0.5\n"
-                                         "  divergence_relaxation_time: 0.002\n"));
-  EXPECT_NE(e.find(":7: fluid.divergence_relaxation: and fluid.divergence_relaxation_time are two "
-                   "ways of setting one relaxation; give one"),
-            std::string::npos)
-      << e;
-  const std::string g = error_of(
-      replace(kGood, "  l0: 0.01\n", "  l0: 0.01\n  gamma: 0.01\n  density_relaxation_time: 2\n"));
-  EXPECT_NE(g.find(":7: fluid.gamma: and fluid.density_relaxation_time are two ways of setting one "
-                   "relaxation; give one"),
-            std::string::npos)
-      << g;
-}
-
 TEST(CaseLoader, MissingFileIsAClearError) {
   try {
     mpsfem::load_case("/nonexistent/x.case");

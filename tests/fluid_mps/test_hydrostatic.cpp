@@ -108,7 +108,8 @@ TEST(Hydrostatic, HigherOrderLaplacianOnTheGradientSupportHoldsStillWaterUnrelax
     f.set_laplacian_form(config::Fluid::HIGHER_ORDER);
     f.set_laplacian_radius(2.1);
     f.set_divergence_relaxation(1.0);
-    f.set_gamma(0.01);
+    f.set_divergence_relaxation_time(0.0);  // the paper's weights, per step
+    f.set_density_relaxation_time(0.0);
   });
   EXPECT_NEAR(record.error, 0.0, 0.02);
   EXPECT_LT(record.flip, 0.01);
