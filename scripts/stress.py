@@ -31,9 +31,12 @@ def variant(base, cfl=None, fixed_dt=None, gamma=None, modulus=None, speed=None,
     if fixed_dt is not None:
         text = with_fluid(text, f"fixed_dt: {fixed_dt}")
     if gamma is not None:
-        text = with_fluid(text, f"gamma: {gamma} density_relaxation_time: 0")  # per step
+        text = with_fluid(text, f"gamma: {gamma}")
     if alpha is not None:
-        text = with_fluid(text, f"divergence_relaxation: {alpha} divergence_relaxation_time: 0")  # per step
+        text = with_fluid(text, f"divergence_relaxation: {alpha}")
+    if gamma is not None or alpha is not None:
+        # the paper's source, both weights per step, the one swept and the other at its default
+        text = with_fluid(text, "divergence_relaxation_time: 0 density_relaxation_time: 0")
     if modulus is not None:
         text = re.sub(r"youngs_modulus: \S+", f"youngs_modulus: {modulus}", text)
     if speed is not None:
