@@ -58,7 +58,7 @@ double Solver::max_speed() const {
   return std::sqrt(u2);
 }
 
-double Solver::steps_per(double time, double dt) const {
+double Solver::step_over(double time, double dt) const {
   // time is in l0 / U; 0, or a scene with nothing to set U (no gravity, no body speed), leaves
   // the per-step weights
   return time > 0.0 && scene_speed_ > 0.0 ? dt * scene_speed_ / (time * model_.l0)
@@ -257,8 +257,8 @@ void Solver::assemble_ppe(double dt) {
   // e'' = -e' / tau - e / tau_n^2, whose rates do not depend on the step.
   const double rho = f.density(),
                alpha = std::min(f.divergence_relaxation(),
-                                steps_per(f.divergence_relaxation_time(), dt)),
-               gamma = std::min(f.gamma(), std::pow(steps_per(f.density_relaxation_time(), dt), 2));
+                                step_over(f.divergence_relaxation_time(), dt)),
+               gamma = std::min(f.gamma(), std::pow(step_over(f.density_relaxation_time(), dt), 2));
   const bool number_density_rate = f.source_divergence() == config::Fluid::NUMBER_DENSITY_RATE;
 #pragma omp parallel for schedule(static)
   for (std::int32_t row = 0; row < rows; ++row) {

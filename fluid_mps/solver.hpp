@@ -81,8 +81,8 @@ class Solver {
   unsigned long steps() const { return steps_; }
 
  private:
-  // dt over a relaxation time of Eq. 8's source given in l0 / U.
-  double steps_per(double time, double dt) const;
+  // dt over a relaxation time of Eq. 8's source given in l0 / U (infinite for a time of 0).
+  double step_over(double time, double dt) const;
   // The pressure at interface particle k carried out to its wetted face.
   double face_pressure(std::size_t k, const TankMotion::Frame& frame) const;
   void explicit_step(double dt);
