@@ -35,13 +35,14 @@ TEST(RelaxationTime, IsThePerStepRelaxationAtTheMatchingStep) {
   // The times are in l0 / U, U = sqrt(2 g H) for this tank: the defaults (tau = 0.8, tau_n = 2)
   // reach the ceilings 0.25 and 0.01 at dt = 0.2 l0 / U.
   const config::Fluid& f = per_time.fluid();
+  const double g = std::hypot(per_time.gravity().x(), per_time.gravity().y());
   const double height = f.water(0).upper().y() - f.tank().lower().y();
-  const double time_unit = f.l0() / std::sqrt(2.0 * 9.81 * height);
+  const double time_unit = f.l0() / std::sqrt(2.0 * g * height);
   const double dt = 0.25 * f.divergence_relaxation_time() * time_unit;
   ASSERT_DOUBLE_EQ(std::pow(dt / time_unit / f.density_relaxation_time(), 2), f.gamma());
   // The same to rounding (relative 1e-9 of rho g h: the weights computed from the times differ
   // from 0.25 and 0.01 in their last bits).
-  const double scale = f.density() * 9.81 * height;
+  const double scale = f.density() * g * height;
   const std::vector<double> a = pressures_after(per_step, file, dt, 30);
   EXPECT_LT(largest_difference(a, pressures_after(per_time, file, dt, 30)), 1e-9 * scale);
   // At twice the step the ceilings hold: the very same bits.
