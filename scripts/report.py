@@ -224,6 +224,26 @@ def front_statistics(T, Z, pts):
             "shift": best, "rms_shifted": rms(best), "leads": leads}
 
 
+def common_window_speeds(T, Z, experiments):
+    """The late front speed of the run and of Martin & Moyce's two columns over one window, that
+    of the larger column's points in 1.5 <= T <= 3.1 (the smaller column read linearly between
+    its points there): their two columns disagree by more than the 2% issue 16 asks, so the run
+    is compared with both and with their mean. None without both columns."""
+    small = experiments.get("Martin & Moyce 1952, a = 1.125 in")
+    large = experiments.get("Martin & Moyce 1952, a = 2.25 in")
+    if not small or not large:
+        return None
+    window = [t for t, _ in large if 1.5 <= t <= 3.1]
+    a, b = window[0], window[-1]
+
+    def speed(ts, zs):
+        return (interpolate(ts, zs, b) - interpolate(ts, zs, a)) / (b - a)
+
+    return {"window": (a, b), "run": speed(T, Z),
+            "small": speed([t for t, _ in small], [z for _, z in small]),
+            "large": speed([t for t, _ in large], [z for _, z in large])}
+
+
 def surge_experiments():
     """The dam-break front's experiments in docs/reference: name -> [(T, Z)], T = t sqrt(2 g / a),
     Z = x / a (a the column's width; Martin & Moyce's file holds two widths)."""
@@ -743,6 +763,19 @@ def main(argv):
                                  f"{st['speed_exp']:.3f} | {st['shift']:+.3f} | {100 * st['rms_shifted']:.2f}% | "
                                  + " ".join(f"{x:+.2f}" for x in st["leads"]) + " |")
             lines.append("")
+            rows = []
+            for n, s in fronts.items():
+                T = [t * math.sqrt(2 * 9.81 / L) for t in s["t"]]
+                w = common_window_speeds(T, [x / L for x in s["front_x"]], experiments) if T[-1] >= 2.99 else None
+                if w:
+                    mean = 0.5 * (w["small"] + w["large"])
+                    rows.append(f"| {n} | {w['run']:.3f} | {w['small']:.3f} | {w['large']:.3f} | "
+                                f"{100 * (w['run'] / mean - 1):+.1f}% |")
+            if rows:
+                lines += [f"Late front speed over one window, {w['window'][0]:.3f} <= T <= {w['window'][1]:.3f} "
+                          "(Martin & Moyce's larger column's points; the smaller column read linearly between its own):", "",
+                          "| run | dZ/dT, run | a = 1.125 in | a = 2.25 in | run against the columns' mean |",
+                          "|---|---|---|---|---|"] + rows + [""]
 
     lines += wall_pressure_section(data, to)
     lines += sloshing_section(data, to)
