@@ -140,6 +140,9 @@ TEST(PressureSolver, MultigridIterationsDoNotGrowWithTheResolution) {
   EXPECT_LT(error, 1e-5);
   const int ic_coarse = solve(40, config::Fluid::INCOMPLETE_CHOLESKY, &error).iterations;
   const int ic_fine = solve(160, config::Fluid::INCOMPLETE_CHOLESKY, &error).iterations;
+  RecordProperty("multigrid_iterations", std::to_string(amg_coarse) + " / " +
+                                             std::to_string(amg_fine) + " / " +
+                                             std::to_string(amg_finest));
   EXPECT_LE(amg_fine, amg_coarse) << amg_coarse << " -> " << amg_fine;
   EXPECT_LE(amg_finest, amg_coarse) << amg_coarse << " -> " << amg_finest;
   EXPECT_GE(ic_fine * 2, ic_coarse * 3) << ic_coarse << " -> " << ic_fine;
