@@ -597,12 +597,19 @@ void Solver::step(double dt) {
 void Solver::shift(double dt) {
   const double c = cfg_.fluid().particle_shifting();
   if (c <= 0.0) return;
-  const double alpha = max_speed() * dt;  // Xu et al. 2009: alpha = u_max dt
+  const bool own = cfg_.fluid().shifting_speed() == config::Fluid::OWN;
+  const double fastest = max_speed() * dt;  // Xu et al. 2009: alpha = u_max dt
   const std::size_t n = ps_.size();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = ps_.first_fluid; i < n; ++i) {
     for (int d = 0; d < kDim; ++d) scratch_[d][i] = 0.0;
     if (ps_.surface[i]) continue;
+    double alpha = fastest;
+    if (own) {
+      double speed2 = 0.0;
+      for (int d = 0; d < kDim; ++d) speed2 += ps_.u[d][i] * ps_.u[d][i];
+      alpha = std::sqrt(speed2) * dt;
+    }
     // Near the free surface (a support a quarter as lopsided as a surface particle's, Eq. 11's
     // asymmetry F) only the part of the shift along the surface is kept (Lind et al. 2012), so
     // that particles are not pushed up into the surface.

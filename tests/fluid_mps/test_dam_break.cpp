@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include "common/error.hpp"
@@ -16,10 +17,13 @@ namespace {
 
 using namespace mpsfem;
 
-// The coarse case's surge front to T = 3 as (T, Z), T = t sqrt(2 g / L), Z = x / L.
-std::vector<std::pair<double, double>> surge_front() {
+// The coarse case's surge front to T = 3 as (T, Z), T = t sqrt(2 g / L), Z = x / L, with an
+// option of the fluid set.
+std::vector<std::pair<double, double>> surge_front(
+    const std::function<void(config::Fluid&)>& option = [](config::Fluid&) {}) {
   const std::string file = mpsfem::testing::case_path("dam_break_coarse");
   config::Case cfg = load_case(file);
+  option(*cfg.mutable_fluid());
   const double L = cfg.fluid().water(0).upper().x(), g = 9.81;
   const double scale = std::sqrt(2.0 * g / L);
   cfg.set_end_time(3.0 / scale);
@@ -64,20 +68,33 @@ TEST(DamBreak, SurgeFrontFollowsTheExperiment) {
 // a check against the experiment with 1.3 points of margin over the 1.64% measured on one and
 // on two threads (best shift +0.185; 1.0-1.2% at 4 and 2 mm with +0.26-0.28). The shift is a
 // start delay of the experiment, so it must be positive, and below 0.4 (20 ms at that scale).
-TEST(DamBreak, SurgeFrontKeepsMartinAndMoyceSpeedAfterTheirStart) {
+void expect_martin_and_moyce_after_their_start(
+    const std::vector<std::pair<double, double>>& front) {
   const auto data = mpsfem::testing::reference_points("dam_break_martin_moyce_1952.csv", "2.25");
   ASSERT_GE(data.size(), 4u) << "reference data not found beside the repository";
-  const auto front = surge_front();
   double best = 0.0, best_rms = relative_rms(front, data, 0.0);
   for (int k = -500; k <= 500; ++k) {
     const double rms = relative_rms(front, data, k / 1000.0);
     if (rms < best_rms) best = k / 1000.0, best_rms = rms;
   }
-  RecordProperty("shift", std::to_string(best));
-  RecordProperty("shifted_rms", std::to_string(best_rms));
+  ::testing::Test::RecordProperty("shift", std::to_string(best));
+  ::testing::Test::RecordProperty("shifted_rms", std::to_string(best_rms));
   EXPECT_GT(best, 0.0);
   EXPECT_LT(best, 0.4);
   EXPECT_LT(best_rms, 0.03);
+}
+
+TEST(DamBreak, SurgeFrontKeepsMartinAndMoyceSpeedAfterTheirStart) {
+  expect_martin_and_moyce_after_their_start(surge_front());
+}
+
+// The same with each particle shifted by its own speed (fluid.shifting_speed OWN, after Skillen
+// et al. 2013), which the 1 mm water entry needs (docs/validation.md): the same check against
+// the experiment, 1.66% measured after a shift of +0.186 on one and on two threads (1.64% by the
+// fastest particle's speed). Its late speed is lower, 1.26 over the window of the next test.
+TEST(DamBreak, SurgeFrontWithShiftingByOwnSpeedKeepsMartinAndMoyceSpeed) {
+  expect_martin_and_moyce_after_their_start(
+      surge_front([](config::Fluid& f) { f.set_shifting_speed(config::Fluid::OWN); }));
 }
 
 // The late front speed against both of Martin & Moyce's columns over one window, that of the

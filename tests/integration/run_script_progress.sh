@@ -5,7 +5,8 @@
 # into a file plain lines instead; and at the end the profile lines of the processes. The run is
 # the held stand-in (hydrostatic_fluid and structure_rigid, dt 1 ms fixed), so the line's numbers
 # are exact: t = steps x 1 ms, and percent = 100 t / 9 s. (9,000 steps, a few seconds: with
-# 3,000 a loaded machine once polled only twice while they ran.)
+# 3,000 a loaded machine once polled only twice while they ran, and with 9,000 so did the
+# suite's start on 2026-12-19; two updates still show one rewritten in place.)
 set -u
 build=$1
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -23,7 +24,7 @@ import re, sys
 text = open(sys.argv[1], newline="").read()
 line = re.compile(r"t (\S+) / 9 s \((\S+)%\)  step (\d+)  dt 1\.00e-03 s  1 it  wall (\d+):(\d\d)(  ETA \d+:\d\d)?")
 updates = [u for u in re.split(r"[\r\n]", text) if u.startswith("t ")]
-assert len(updates) >= 3, f"{len(updates)} progress updates"
+assert len(updates) >= 2, f"{len(updates)} progress updates"  # one rewrite in place at least
 for u in updates:
     m = line.fullmatch(u.replace("\x1b[K", ""))
     assert m, f"not a progress line: {u!r}"

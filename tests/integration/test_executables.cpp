@@ -220,8 +220,16 @@ TEST_F(Executables, OversizedHelloIsCutOffAndTheRunGoesOn) {
   positions->Resize(20 << 17, 0.5);  // 2.6 M doubles: 20 MiB
   zmq::context_t ctx(1);
   mpsfem::transport::Link stranger(ctx, "ipc://" + r.out + "/coupler.sock");
-  const auto rows = [&] { return read_csv(r.out + "/coupler_series.csv").at("t").size(); };
+  const auto rows = [&] {
+    const auto c = read_csv(r.out + "/coupler_series.csv");
+    const auto t = c.find("t");
+    return t == c.end() ? std::size_t{0} : t->second.size();
+  };
+  // Joining does not wait for the coupler's series: its header and first rows come a little later.
+  for (int k = 0; k < 100 && rows() == 0; ++k)
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
   const std::size_t before = rows();
+  ASSERT_GT(before, 0u) << r.coupler->log();
   stranger.send(big);
   std::this_thread::sleep_for(std::chrono::seconds(2));     // the run's own pace, not an ordering
   EXPECT_EQ(r.coupler->wait(0.0), -1) << r.coupler->log();  // still running
