@@ -91,7 +91,7 @@ TEST(DamBreak, SurgeFrontKeepsMartinAndMoyceSpeedAfterTheirStart) {
 // The same with each particle shifted by its own speed (fluid.shifting_speed OWN, after Skillen
 // et al. 2013), which the 1 mm water entry needs (docs/validation.md): the same check against
 // the experiment, 1.66% measured after a shift of +0.186 on one and on two threads (1.64% by the
-// fastest particle's speed). Its late speed is lower, 1.26 over the window of the next test.
+// fastest particle's speed); its late speed over the next test's window 1.321 (1.325).
 TEST(DamBreak, SurgeFrontWithShiftingByOwnSpeedKeepsMartinAndMoyceSpeed) {
   expect_martin_and_moyce_after_their_start(
       surge_front([](config::Fluid& f) { f.set_shifting_speed(config::Fluid::OWN); }));
