@@ -85,7 +85,7 @@ void expect_between_momentum_bounds(const Columns& s, double mass) {
   EXPECT_GT(checked, 5);
 }
 
-// KFBI (Eq. 26) loses under 1% of the fluid's force (0.31% measured on the rigid cylinder, 0.45%
+// KFBI (Eq. 26) loses under 1% of the fluid's force (0.31% measured on the rigid cylinder, 0.38%
 // on the E = 1 GPa shell integrated along its segments as structure_fem does; 0.31-0.46% with
 // Eq. 4's gradient and pointwise sums), checked on every
 // coupling step with a load above 10 N, of which there must be `loaded` at least (of 250 in a
@@ -125,8 +125,9 @@ double windowed_slam_peak(const Columns& s, double l0) {
 
 // Pressure noise: past the slam (0.2 < s/D < 0.7) the fluid's own force on the body (before the
 // coupler's relaxation) changes from step to step by less than a quarter of its mean, and no
-// step is unloaded (8 mm: 9.1% and none measured, on one and on two threads; 13.2% with Eq. 8's
-// weights per step instead of per unit time, 10.0% with Eq. 4's gradient, and with
+// step is unloaded (8 mm: 9.3% and none measured, on one and on two threads; 9.1% shifting by the
+// fastest particle's speed, 13.2% with Eq. 8's weights per step instead of per unit time, 10.0%
+// with Eq. 4's gradient, and with
 // divergence_relaxation = 0.5 48% of the mean, the over-corrected projection flipping the
 // pressure next to the body).
 void expect_steady_load(const Result& r) {
@@ -222,8 +223,9 @@ double largest_flattening(const Columns& s) {
 // Table 3's shell at E = 1 GPa of frames and of plane elements (one layer of incompatible-mode
 // quads: no beam assumption): it compresses vertically and widens horizontally, subcycling below
 // its own limit (Eqs. 21-22), and the two element families agree on the flattening, the largest
-// radial displacement and the depth within 3% (measured: 11.65 / 11.65 mm, 6.81 / 6.80 mm,
-// 103.0 / 103.1 mm, within 0.2%, on one and on two threads).
+// radial displacement and the depth within 3% (measured: 11.63 / 11.64 mm, 6.82 / 6.82 mm,
+// 98.4 / 98.6 mm, within 0.2%, on one and on two threads; 103.0 / 103.1 mm deep shifting by the
+// fastest particle's speed, at 2 mm 0.1167 against 0.1195 m at 0.1 s, docs/validation.md).
 TEST(WaterEntryElastic, ShellOfFramesDeformsLikeTheShellOfPlaneElements) {
   const Result frames = run("water_entry_elastic_e1_frame_coarse", "structure_fem");
   const Result plane = run("water_entry_elastic_e1_plane_coarse", "structure_fem");
@@ -253,7 +255,7 @@ TEST(WaterEntryElastic, ShellOfFramesDeformsLikeTheShellOfPlaneElements) {
 // answers like a struck oscillator: amplitude I / (m omega) with omega ~ sqrt(E), the largest
 // radial displacement ~ E^-1/2. Across the coarse stiffness series (Fig. 13: E = 0.1, 0.2, 0.5,
 // 0.9, 1 GPa) the least-squares slope of log(displacement) against log(E) lies within 0.15 of
-// -1/2 (-0.556 measured on one and on two threads), and the displacement falls with E at every
+// -1/2 (-0.555 measured on one and on two threads), and the displacement falls with E at every
 // step (2 mm: slopes -0.59 and -0.42 over the soft and stiff halves, docs/validation.md).
 TEST(WaterEntryElastic, LargestRadialDisplacementFallsLikeTheInverseSquareRootOfE) {
   const std::vector<std::pair<double, std::string>> series = {
@@ -281,8 +283,8 @@ TEST(WaterEntryElastic, LargestRadialDisplacementFallsLikeTheInverseSquareRootOf
 }
 
 // The rigid limit: a steel shell (E = 200 GPa) of the rigid cylinder's mass, through
-// structure_fem, penetrates like structure_rigid's cylinder to 2% from 20 ms on (at most 0.42%
-// measured), and stays round (0.10 mm, against 12 mm at E = 1 GPa).
+// structure_fem, penetrates like structure_rigid's cylinder to 2% from 20 ms on (at most 0.50%
+// measured on one and on two threads), and stays round (0.10 mm, against 12 mm at E = 1 GPa).
 TEST(WaterEntryElastic, SteelShellEntersLikeTheRigidCylinder) {
   const Result shell = run("water_entry_elastic_e200_frame_coarse", "structure_fem");
   const Result rigid = run("water_entry_rigid_half_buoyant_coarse", "structure_rigid");
@@ -307,11 +309,12 @@ TEST(WaterEntryElastic, SteelShellEntersLikeTheRigidCylinder) {
 
 // The soft shell (E = 0.1 GPa) is the strongly coupled one of the series: the water it pushes
 // aside outweighs it, and the paper's staggered step lets its load swing from step to step past
-// the slam (mean change 0.30 of the mean load, measured; 0.59 with Eq. 8's weights per step
-// instead of per unit time). The implicit scheme (IQN-ILS with the defaults) iterates each step to
-// a consistent interface: the change falls to 0.14, at 4.0 iterations a step (two steps at first
-// contact at the 30-iteration limit), and the entry itself is the same (depth 91.2 against 91.4
-// mm, largest radial displacement 24.8 against 24.5 mm; measured on one and on two threads).
+// the slam (mean change 0.27 of the mean load, measured; 0.30 shifting by the fastest particle's
+// speed, 0.59 with Eq. 8's weights per step instead of per unit time). The implicit scheme
+// (IQN-ILS with the defaults) iterates each step to a consistent interface: the change falls to
+// 0.16, at 3.9 iterations a step (one step at first contact at the 30-iteration limit), and the
+// entry itself is the same (depth 90.5 against 91.4 mm, largest radial displacement 24.6 against
+// 24.5 mm; measured on one and on two threads).
 // Regression ceilings: the implicit change below 0.2 and below 0.6 of the explicit one, at most 5
 // iterations a step on average and 3 steps at the limit; depth within 5% and radial displacement
 // within 10% of the explicit run's.
