@@ -66,7 +66,7 @@ TEST(DamBreak, SurgeFrontFollowsTheExperiment) {
 // Martin & Moyce's larger column (a = 2.25 in) runs at the run's speed once their later start
 // is taken out: the best shift of their time axis leaves an RMS under the 3% issue 16 asks,
 // a check against the experiment with 1.3 points of margin over the 1.66% measured on one and
-// on two threads (best shift +0.186; 1.0-1.2% at 4 and 2 mm with +0.26-0.28). The shift is a
+// on two threads (best shift +0.186; 0.9% and 1.1% at 4 and 2 mm with +0.27). The shift is a
 // start delay of the experiment, so it must be positive, and below 0.4 (20 ms at that scale).
 void expect_martin_and_moyce_after_their_start(
     const std::vector<std::pair<double, double>>& front) {
@@ -102,8 +102,8 @@ TEST(DamBreak, SurgeFrontWithShiftingByTheFastestSpeedKeepsMartinAndMoyceSpeed) 
 // between its points there): 1.278 and 1.362, 6.6% apart, the experiment's own spread and more
 // than the 2% issue 16 asks of a single column. A check against the experiment with the
 // spread as its tolerance: the run's speed lies between the columns' (measured 1.321 on one and
-// on two threads, +0.1% of their mean; with the fastest particle's shifting speed 1.325 here and
-// 1.347 and 1.344 at 4 and 2 mm, docs/validation.md).
+// on two threads, +0.1% of their mean; 1.324 and 1.317 at 4 and 2 mm; with the fastest
+// particle's shifting speed 1.325 here and 1.347 and 1.344 at 4 and 2 mm, docs/validation.md).
 TEST(DamBreak, LateFrontSpeedLiesBetweenMartinAndMoyceColumns) {
   const auto small = mpsfem::testing::reference_points("dam_break_martin_moyce_1952.csv", "1.125");
   const auto large = mpsfem::testing::reference_points("dam_break_martin_moyce_1952.csv", "2.25");
