@@ -598,7 +598,7 @@ void Solver::shift(double dt) {
   const double c = cfg_.fluid().particle_shifting();
   if (c <= 0.0) return;
   const bool own = cfg_.fluid().shifting_speed() == config::Fluid::OWN;
-  const double fastest = max_speed() * dt;  // Xu et al. 2009: alpha = u_max dt
+  const double fastest = own ? 0.0 : max_speed() * dt;  // Xu et al. 2009: alpha = u_max dt
   const std::size_t n = ps_.size();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = ps_.first_fluid; i < n; ++i) {
