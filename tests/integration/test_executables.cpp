@@ -226,8 +226,7 @@ TEST_F(Executables, OversizedHelloIsCutOffAndTheRunGoesOn) {
     return t == c.end() ? std::size_t{0} : t->second.size();
   };
   // Joining does not wait for the coupler's series: its header and first rows come a little later.
-  for (int k = 0; k < 100 && rows() == 0; ++k)
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  mpsfem::testing::within(10.0, [&] { return rows() > 0; });
   const std::size_t before = rows();
   ASSERT_GT(before, 0u) << r.coupler->log();
   stranger.send(big);

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <thread>
@@ -35,13 +36,18 @@ struct CoupledRun {
   }
 };
 
-// Waits (up to 10 s) until the coupler says both participants have joined: the run is under way.
-inline bool joined(const CoupledRun& r) {
-  for (int i = 0; i < 1000; ++i) {
-    if (r.coupler->log().find(" joined on ") != std::string::npos) return true;
+// Polls `ready` every 10 ms for up to `seconds`: whether it came true in that time.
+inline bool within(double seconds, const std::function<bool()>& ready) {
+  for (int i = 0; i < static_cast<int>(seconds * 100); ++i) {
+    if (ready()) return true;
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  return false;
+  return ready();
+}
+
+// Waits (up to 10 s) until the coupler says both participants have joined: the run is under way.
+inline bool joined(const CoupledRun& r) {
+  return within(10.0, [&] { return r.coupler->log().find(" joined on ") != std::string::npos; });
 }
 
 inline CoupledRun launch(const std::string& case_file, const std::string& fluid,
