@@ -101,8 +101,8 @@ double Solver::stable_dt() const {
   return dt;
 }
 
-void Solver::set_body_motion(std::span<const double> displacement,
-                             std::span<const double> velocity) {
+void Solver::set_body_motion(std::span<const double> displacement, std::span<const double> velocity,
+                             double lead) {
   // Wall particles take their own value; ghosts interpolate between the two they follow.
   for (std::size_t i = ps_.first_body; i < ps_.first_fluid; ++i) {
     const std::size_t b = i - ps_.first_body;
@@ -111,9 +111,9 @@ void Solver::set_body_motion(std::span<const double> displacement,
     const std::size_t kb = wall ? b : ps_.parent_b[i] - ps_.first_body;
     const double w = wall ? 0.0 : ps_.parent_weight[i];
     for (int d = 0; d < kDim; ++d) {
-      ps_.r[d][i] = body_reference_[b * kDim + d] + (1.0 - w) * displacement[ka * kDim + d] +
-                    w * displacement[kb * kDim + d];
       ps_.u[d][i] = (1.0 - w) * velocity[ka * kDim + d] + w * velocity[kb * kDim + d];
+      ps_.r[d][i] = body_reference_[b * kDim + d] + (1.0 - w) * displacement[ka * kDim + d] +
+                    w * displacement[kb * kDim + d] - lead * ps_.u[d][i];
     }
   }
   // Each normal turns by the angle its surface chord has turned.

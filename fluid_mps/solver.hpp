@@ -40,8 +40,11 @@ class Solver {
   // Eq. 20 with the current velocities, or the free-fall speed over the water's height if larger.
   double stable_dt() const;
   // Prescribed motion of the body for the coming step, per interface particle (reference
-  // displacement and velocity); ghosts follow their wall particle.
-  void set_body_motion(std::span<const double> displacement, std::span<const double> velocity);
+  // displacement and velocity); ghosts follow their wall particle. `lead`: how far in time the
+  // displacement is ahead of the step's start (the implicit scheme's end-of-step state: dt), so
+  // that the body starts the step at displacement - lead velocity and moves on at its velocity.
+  void set_body_motion(std::span<const double> displacement, std::span<const double> velocity,
+                       double lead);
   // Whether the body's force takes the normals turned with the body (a structure that takes its
   // loads on its current surface) or the reference ones (a linear structure model).
   void set_turning_normals(bool turn) { turning_normals_ = turn; }

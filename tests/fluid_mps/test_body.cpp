@@ -16,7 +16,7 @@ std::string error_after_moving_body(double dy) {
   const std::size_t n = s.scene().interface_count;
   std::vector<double> displacement(2 * n), velocity(2 * n, 0.0);
   for (std::size_t k = 0; k < n; ++k) displacement[2 * k + 1] = dy;
-  s.set_body_motion(displacement, velocity);
+  s.set_body_motion(displacement, velocity, 0.0);
   try {
     s.step(1e-4);
   } catch (const UserError& e) {
@@ -66,7 +66,7 @@ TEST(PlateBody, GhostsFollowARigidTurnExactly) {
     displacement[2 * k] = p[0] - x0[ps.first_body + k];
     displacement[2 * k + 1] = p[1] - y0[ps.first_body + k];
   }
-  s.set_body_motion(displacement, velocity);
+  s.set_body_motion(displacement, velocity, 0.0);
   for (std::size_t i = ps.first_body; i < ps.first_fluid; ++i) {
     const auto p = turned(i);
     EXPECT_NEAR(ps.r[0][i], p[0], 1e-12) << "body particle " << i;

@@ -41,7 +41,7 @@ TEST(RepeatStep, GivesTheSameBitsWhateverWasTriedInBetween) {
       v[2 * k] = speed;
       d[2 * k] = 0.2 * s.time() + speed * dt;
     }
-    s.set_body_motion(d, v);
+    s.set_body_motion(d, v, dt);  // the implicit scheme's end-of-step state
     s.step(dt);
   };
   // The step under test starts at step 10: drain and cell-order sort happen in it.

@@ -41,6 +41,26 @@ Result run(const std::string& name, const std::string& structure) {
   return run_file(kCases + name + ".case", structure, name);
 }
 
+// The case `name` with each `from` of its text replaced by `to`, run as `name`_`tag`.
+Result run_variant(const std::string& name, const std::string& structure, const std::string& tag,
+                   const std::vector<std::pair<std::string, std::string>>& edits) {
+  std::ifstream in(kCases + name + ".case");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string edited = text.str();
+  for (const auto& [from, to] : edits) {
+    const auto at = edited.find(from);
+    EXPECT_NE(at, std::string::npos) << name << ".case has no '" << from << "'";
+    if (at != std::string::npos) edited.replace(at, from.size(), to);
+  }
+  const std::string file =
+      ::testing::TempDir() + "/" + name + "_" + tag + "_" + std::to_string(::getpid()) + ".case";
+  std::ofstream(file) << edited;
+  Result r = run_file(file, structure, name + "_" + tag);
+  std::filesystem::remove(file);
+  return r;
+}
+
 // y(t) at `when`, linear between the samples of a time series (clamped at its ends).
 double at_time(const std::vector<double>& t, const std::vector<double>& y, double when) {
   const auto k = std::lower_bound(t.begin(), t.end(), when) - t.begin();
@@ -209,6 +229,32 @@ TEST(WaterEntryRigid, ForcedEntryImpulseIsTheAddedMassMomentum) {
   EXPECT_EQ(unloaded, 0);
 }
 
+// With the body's motion prescribed there is nothing to iterate: the implicit scheme takes each
+// step at its first iteration and must give the explicit scheme's load, to rounding. Its state is
+// the body's at the step's end, the explicit one's at the step's start (docs/protocol.md); read as
+// a start, the body entered the water one step early (measured before the fix: the load of each
+// step was the explicit run's of the next, 0.71 against 0.18 of rho V0^2 R at the first).
+// Through the slam (four windows of l0 / V0).
+const std::string kCoupling = "coupling { max_dt: 0.0004 }",
+                  kImplicit = "coupling { max_dt: 0.0004 scheme: IMPLICIT }";
+
+TEST(WaterEntryRigid, ForcedEntryLoadIsTheSameWithTheImplicitScheme) {
+  const std::string name = "water_entry_rigid_constant_velocity_coarse";
+  const std::pair<std::string, std::string> end{"end_time: 0.03", "end_time: 0.012"};
+  const Result exp = run_variant(name, "structure_rigid", "explicit", {end});
+  const Result imp =
+      run_variant(name, "structure_rigid", "implicit", {end, {kCoupling, kImplicit}});
+  const auto &fe = exp.structure.at("fy"), &fi = imp.structure.at("fy");
+  ASSERT_EQ(fi.size(), fe.size());
+  const double peak = *std::max_element(fe.begin(), fe.end());
+  EXPECT_GT(peak, 2.0 * kRho * kV0 * kV0 * kR);  // the slam is in the compared steps
+  double worst = 0.0;
+  for (std::size_t i = 0; i < fe.size(); ++i) worst = std::max(worst, std::fabs(fi[i] - fe[i]));
+  RecordProperty("worst_difference_over_peak", std::to_string(worst / peak));
+  EXPECT_LT(worst, 1e-9 * peak);
+  for (double k : imp.coupler.at("iterations")) EXPECT_EQ(k, 1.0);
+}
+
 // The largest radial displacement of a shell node from the centroid, and the largest change of
 // the vertical diameter.
 double largest_radial(const Columns& s) {
@@ -312,12 +358,13 @@ TEST(WaterEntryElastic, SteelShellEntersLikeTheRigidCylinder) {
 // the slam (mean change 0.27 of the mean load, measured; 0.30 shifting by the fastest particle's
 // speed, 0.59 with Eq. 8's weights per step instead of per unit time). The implicit scheme
 // (IQN-ILS with the defaults) iterates each step to a consistent interface: the change falls to
-// 0.16, at 3.9 iterations a step (one step at first contact at the 30-iteration limit), and the
-// entry itself is the same (depth 90.5 against 91.4 mm, largest radial displacement 24.6 against
-// 24.5 mm; measured on one and on two threads).
-// Regression ceilings: the implicit change below 0.2 and below 0.6 of the explicit one, at most 5
-// iterations a step on average and 3 steps at the limit; depth within 5% and radial displacement
-// within 10% of the explicit run's.
+// 0.17, at 4.1 iterations a step (two steps at the 30-iteration limit), and the entry itself is
+// the same (depth 93.1 against 91.4 mm, largest radial displacement 24.3 against 24.5 mm;
+// measured on one and on two threads). Before 2026-12-20, with the body one step ahead in the
+// fluid (ForcedEntryLoadIsTheSameWithTheImplicitScheme above), it measured 0.16, 3.9 iterations.
+// Regression ceilings: the implicit change below 0.2 and below 0.7 of the explicit one (measured
+// 0.62), at most 5 iterations a step on average and 3 steps at the limit; depth within 5% and
+// radial displacement within 10% of the explicit run's.
 double load_swing(const Columns& c) {
   const auto& f = c.at("fy_fluid");
   const auto peak = std::max_element(f.begin(), f.end()) - f.begin();
@@ -331,20 +378,8 @@ double load_swing(const Columns& c) {
 
 TEST(WaterEntryElastic, ImplicitCouplingQuietsTheSoftShellsLoad) {
   const std::string name = "water_entry_elastic_e01_frame_coarse";
-  std::ifstream in(kCases + name + ".case");
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string implicit = text.str();
-  const std::string coupling = "coupling { max_dt: 0.0004 }";
-  ASSERT_NE(implicit.find(coupling), std::string::npos);
-  implicit.replace(implicit.find(coupling), coupling.size(),
-                   "coupling { max_dt: 0.0004 scheme: IMPLICIT }");
-  const std::string file =
-      ::testing::TempDir() + "/" + name + "_implicit_" + std::to_string(::getpid()) + ".case";
-  std::ofstream(file) << implicit;
   const Result exp = run(name, "structure_fem");
-  const Result imp = run_file(file, "structure_fem", name + "_implicit");
-  std::filesystem::remove(file);
+  const Result imp = run_variant(name, "structure_fem", "implicit", {{kCoupling, kImplicit}});
   const double swing_exp = load_swing(exp.coupler), swing_imp = load_swing(imp.coupler);
   const auto& it = imp.coupler.at("iterations");
   double mean = 0.0;
@@ -361,7 +396,7 @@ TEST(WaterEntryElastic, ImplicitCouplingQuietsTheSoftShellsLoad) {
   RecordProperty("radial_mm", std::to_string(1e3 * largest_radial(exp.structure)) + " " +
                                   std::to_string(1e3 * largest_radial(imp.structure)));
   EXPECT_LT(swing_imp, 0.2);
-  EXPECT_LT(swing_imp, 0.6 * swing_exp);
+  EXPECT_LT(swing_imp, 0.7 * swing_exp);
   EXPECT_LE(mean, 5.0);
   EXPECT_LE(at_limit, 3);
   const double depth = exp.structure.at("penetration").back();
