@@ -1,5 +1,6 @@
 // The fluid solver's guards around a coupled body: a body pushed out of the tank, or fluid that
-// ends up inside the body, stops the run with a line naming the particle.
+// ends up inside the body, stops the run with a line naming the particle; and where the body's
+// prescribed motion puts it.
 #include <gtest/gtest.h>
 
 #include "common/error.hpp"
@@ -38,6 +39,32 @@ TEST(BodyGuards, FluidInsideTheBodyStopsTheRun) {
 
 TEST(BodyGuards, BodyAtItsStartPositionIsFine) {
   EXPECT_EQ(error_after_moving_body(0.0), "");
+}
+
+// A state given at the step's end (the implicit scheme's, lead = dt) and one given at its start
+// (the explicit scheme's, lead 0) that describe the same motion put the body at the same place
+// when the step ends: start + dt v. Exact but for the rounding of d + dt v - dt v.
+TEST(BodyMotion, StateAtTheStepsEndIsReachedAtTheStepsEnd) {
+  const std::string file = mpsfem::testing::case_path("water_entry_rigid_half_buoyant_coarse");
+  const config::Case cfg = load_case(file);
+  const double dt = 1e-4, vy = -2.955;
+  std::vector<std::vector<double>> ends;
+  for (const double lead : {0.0, dt}) {
+    mps::Solver s(cfg, mps::build_scene(cfg, file));
+    const std::size_t n = s.scene().interface_count;
+    std::vector<double> d(2 * n, 0.0), v(2 * n, 0.0);
+    for (std::size_t k = 0; k < n; ++k) {
+      v[2 * k + 1] = vy;
+      d[2 * k + 1] = lead * vy;  // the displacement at the start plus lead v
+    }
+    s.set_body_motion(d, v, lead);
+    s.step(dt);
+    const auto& ps = s.particles();
+    ends.emplace_back(ps.r[1].begin() + ps.first_body, ps.r[1].begin() + ps.first_fluid);
+  }
+  ASSERT_EQ(ends[0].size(), ends[1].size());
+  for (std::size_t i = 0; i < ends[0].size(); ++i)
+    EXPECT_NEAR(ends[1][i], ends[0][i], 1e-15) << "body particle " << i;
 }
 
 }  // namespace
