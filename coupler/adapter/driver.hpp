@@ -29,7 +29,10 @@ class CoupledSolver {
   virtual void step_taken(double /*time*/, double /*dt*/) {}
 };
 
-// The fluid: a step answers the body's motion with the load on it.
+// The fluid: a step answers the body's motion with the load on it. `body` is the interface's
+// state at the step's start in the explicit scheme and the iterate of its state at the step's end
+// in the implicit one (Participant::implicit()): the body moves at its velocity from the one, or
+// up to the other (docs/protocol.md).
 class FluidSolver : public CoupledSolver {
  public:
   virtual void step(const Motion& body, double dt) = 0;
