@@ -46,6 +46,24 @@ void ImplicitScheme::announce(unsigned long step, unsigned iteration, bool repea
   session_.send(wire::STRUCTURE, convergence_);
 }
 
+void ImplicitScheme::save_state(CheckpointWriter& w) const {
+  acceleration_->save(w);
+  w.put("last_velocity", last_v_);
+  w.put("last_dt", last_dt_);
+}
+
+void ImplicitScheme::restore(const CheckpointReader& r) {
+  acceleration_->restore(r, x_.size());
+  // None before the first step, else a velocity per structure node and the step's dt.
+  last_v_ = r.get("last_velocity");
+  if (!last_v_.empty() && last_v_.size() != start_v_.size())
+    r.refuse("last_velocity", std::to_string(last_v_.size()) + " values where " +
+                                  std::to_string(start_v_.size()) + " are expected");
+  last_dt_ = r.scalar("last_dt");
+  if (!last_v_.empty() && !(last_dt_ > 0.0))
+    r.refuse("last_dt", "a step of " + std::to_string(last_dt_) + " s");
+}
+
 CouplingScheme::Outcome ImplicitScheme::couple(unsigned long step, double time, double dt) {
   const std::size_t n = d_.size();
   {
@@ -53,10 +71,17 @@ CouplingScheme::Outcome ImplicitScheme::couple(unsigned long step, double time, 
     std::copy(s.displacement().begin(), s.displacement().end(), start_d_.begin());
     std::copy(s.velocity().begin(), s.velocity().end(), start_v_.begin());
   }
-  for (std::size_t i = 0; i < n; ++i) {  // the predictor: the interface moves on at v_n
-    d_[i] = start_d_[i] + dt * start_v_[i];
-    v_[i] = start_v_[i];
+  // The predictor: d_n + dt v_n + dt^2 a_n / 2 and v_n + dt a_n, a_n the last step's change of
+  // velocity over its dt (2.67 iterations a step instead of 2.96 with v_n alone at the coarse
+  // half-buoyant entry: docs/performance.md).
+  const bool accelerating = !last_v_.empty();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double a = accelerating ? (start_v_[i] - last_v_[i]) / last_dt_ : 0.0;
+    d_[i] = start_d_[i] + dt * start_v_[i] + 0.5 * dt * dt * a;
+    v_[i] = start_v_[i] + dt * a;
   }
+  last_v_ = start_v_;
+  last_dt_ = dt;
   const double tolerance = settings_.tolerance();
   const unsigned max_iterations = static_cast<unsigned>(settings_.max_iterations());
   for (unsigned k = 0;; ++k) {

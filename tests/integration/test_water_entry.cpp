@@ -358,10 +358,11 @@ TEST(WaterEntryElastic, SteelShellEntersLikeTheRigidCylinder) {
 // the slam (mean change 0.27 of the mean load, measured; 0.30 shifting by the fastest particle's
 // speed, 0.59 with Eq. 8's weights per step instead of per unit time). The implicit scheme
 // (IQN-ILS with the defaults) iterates each step to a consistent interface: the change falls to
-// 0.17, at 4.1 iterations a step (two steps at the 30-iteration limit), and the entry itself is
-// the same (depth 93.1 against 91.4 mm, largest radial displacement 24.3 against 24.5 mm;
-// measured on one and on two threads). Before 2026-12-20, with the body one step ahead in the
-// fluid (ForcedEntryLoadIsTheSameWithTheImplicitScheme above), it measured 0.16, 3.9 iterations.
+// 0.17, at 3.95 iterations a step (one step at the 30-iteration limit; 4.1 with the first
+// iterate of first order), and the entry itself is the same (depth 93.1 against 91.4 mm, largest
+// radial displacement 24.3 against 24.5 mm; measured on one and on two threads). Before
+// 2026-12-20, with the body one step ahead in the fluid
+// (ForcedEntryLoadIsTheSameWithTheImplicitScheme above), it measured 0.16, 3.9 iterations.
 // Regression ceilings: the implicit change below 0.2 and below 0.7 of the explicit one (measured
 // 0.62), at most 5 iterations a step on average and 3 steps at the limit; depth within 5% and
 // radial displacement within 10% of the explicit run's.
