@@ -18,13 +18,15 @@ for name in water_entry_elastic_e1_frame_coarse water_entry_elastic_e1_plane_coa
   xvfb-run -a pvbatch "$root/tests/integration/paraview_check.py" "$work/$name" "$work/$name.png" >"$work/check.txt" 2>&1
   code=$?
   # ParaView aborts (SIGABRT, code 134) when it cannot open its window on the X server, which
-  # happened once in about ten runs on a loaded machine, after every reader check had passed:
-  # that is the X server's, not the results'. One more try then, said so.
-  if [ "$code" -gt 128 ] && ! grep -q "^FAIL" "$work/check.txt"; then
-    echo "paraview.sh: pvbatch died of signal $((code - 128)); trying once more"
+  # happened once in about ten runs on a loaded machine, after every reader check had passed, and
+  # twice in a row once (2026-12-20, under the sanitizers' load): that is the X server's, not the
+  # results'. Up to two more tries then, each said so.
+  for again in 1 2; do
+    [ "$code" -gt 128 ] && ! grep -q "^FAIL" "$work/check.txt" || break
+    echo "paraview.sh: pvbatch died of signal $((code - 128)); trying again ($again of 2)"
     xvfb-run -a pvbatch "$root/tests/integration/paraview_check.py" "$work/$name" "$work/$name.png" >"$work/check.txt" 2>&1
     code=$?
-  fi
+  done
   grep -E "^(paraview_check|FAIL)" "$work/check.txt"
   [ "$code" -eq 0 ] || { tail -n 20 "$work/check.txt"; echo "FAIL: $name in ParaView"; exit 1; }
   # The interface arrays: the fluid's interface particles carry unit normals pointing out of
