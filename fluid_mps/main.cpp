@@ -69,11 +69,8 @@ class CoupledFluid final : public adapter::FluidSolver {
   void save(CheckpointWriter& w) const override { solver_.save(w); }
   void load(const CheckpointReader& r) override { solver_.load(r); }
   void begin() override { output_.snapshot(solver_); }
-  // The implicit scheme's state is the body's at the step's end, the explicit scheme's at its
-  // start (docs/protocol.md).
-  void take_states_at_step_end(bool at_end) { state_at_end_ = at_end; }
-  void step(const adapter::Motion& body, double dt) override {
-    solver_.set_body_motion(body.displacement, body.velocity, state_at_end_ ? dt : 0.0);
+  void step(const adapter::Motion& body, double lead, double dt) override {
+    solver_.set_body_motion(body.displacement, body.velocity, lead);
     advance(dt);
     solver_.interface_pressure(pressure_);
     force_ = solver_.body_force();
@@ -99,7 +96,6 @@ class CoupledFluid final : public adapter::FluidSolver {
   std::vector<double> pressure_;
   std::array<double, mps::kDim> force_{};
   bool stepping_ = false;
-  bool state_at_end_ = false;
   mps::StepTimes spent_;
 };
 
@@ -155,7 +151,6 @@ int fluid_main(int argc, char** argv) {
                                cfg.fluid().l0()});
       solver.set_turning_normals(participant->follows_deformation());
       solver.set_repeatable(participant->implicit());
-      coupled.take_states_at_step_end(participant->implicit());
       adapter::run(*participant, coupled, start, cl.output_dir);
     } else {
       if (!cl.restart_dir.empty())

@@ -56,7 +56,7 @@ Start restart(CoupledSolver& solver, Role role, const std::string& dir, long ste
 
 unsigned long run(Participant& p, FluidSolver& solver, const Start& start, const std::string& dir) {
   return drive(p, solver, start, dir, file_of(Role::Fluid), [&](const Decision& d) {
-    solver.step(p.read_state(), d.dt);
+    solver.step(p.read_state(), p.implicit() ? d.dt : 0.0, d.dt);
     p.write_load(solver.pressure(), solver.total_force());
   });
 }

@@ -30,12 +30,12 @@ class CoupledSolver {
 };
 
 // The fluid: a step answers the body's motion with the load on it. `body` is the interface's
-// state at the step's start in the explicit scheme and the iterate of its state at the step's end
-// in the implicit one (Participant::implicit()): the body moves at its velocity from the one, or
-// up to the other (docs/protocol.md).
+// state `lead` after the step's start: 0 in the explicit scheme (the state at t_n), dt in the
+// implicit one (its iterate of the state at t_n+1); the body moves at its velocity through it
+// (docs/protocol.md).
 class FluidSolver : public CoupledSolver {
  public:
-  virtual void step(const Motion& body, double dt) = 0;
+  virtual void step(const Motion& body, double lead, double dt) = 0;
   virtual std::span<const double> pressure() const = 0;     // per interface point
   virtual std::span<const double> total_force() const = 0;  // its own integral, or empty
 };

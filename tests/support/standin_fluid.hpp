@@ -31,14 +31,13 @@ class StandinFluid final : public adapter::FluidSolver {
   void return_to_step_start() override {}
   void save(CheckpointWriter&) const override {}
   void load(const CheckpointReader&) override {}
-  void step(const adapter::Motion& s, double dt) override {
+  void step(const adapter::Motion& s, double lead, double /*dt*/) override {
     const double speed = cfg_.fluid().max_velocity();
     for (std::size_t i = 0; speed > 0.0 && i < pressure_.size(); ++i)
       if (std::hypot(s.velocity[2 * i], s.velocity[2 * i + 1]) > speed)
         throw UserError("interface point " + std::to_string(i) + " moves above the runaway limit " +
                         std::to_string(speed) + " m/s at t = " + std::to_string(p_.time()) + " s");
-    // The implicit scheme's state is the end-of-step one, the explicit scheme's the start's.
-    law_.pressure(s, p_.implicit() ? p_.time() + dt : p_.time(), x0_, normals_, pressure_);
+    law_.pressure(s, p_.time() + lead, x0_, normals_, pressure_);
   }
   std::span<const double> pressure() const override { return pressure_; }
   std::span<const double> total_force() const override { return {}; }
