@@ -15,8 +15,9 @@ constexpr double kOmega = 0.6;           // Jacobi damping
 constexpr int kSweeps = 2;               // pre- and post-smoothing sweeps
 constexpr double kOverCorrection = 1.6;  // plain aggregation under-corrects smooth errors
 // The cycle runs on the PPE's nearest ring only: entries with |a_ij| >= kDrop sqrt(a_ii a_jj)
-// (the 8 nearest of the 48 lattice neighbours of the 4.01 l0 Laplacian), the rest lumped onto
-// the diagonal so that row sums, and with them the smooth modes' null space, are kept.
+// (on the lattice the 8 nearest of the Laplacian's 12 neighbours at 2.1 l0, or of its 48 at
+// 4.01 l0), the rest lumped onto the diagonal so that row sums, and with them the smooth modes'
+// null space, are kept.
 constexpr double kDrop = 0.04;
 // Levels this small run on one thread: their loops cost less than starting the team.
 constexpr std::size_t kParallelRows = 2000;

@@ -41,16 +41,15 @@ TEST(Hydrostatic, PressureIsRhoGhAndTheSurfaceStaysFlat) {
   mps::Solver solver(cfg, mps::build_scene(cfg, file));
   const double l0 = cfg.fluid().l0();
   const ProbeRecord record = run_and_probe(cfg, solver);
-  // Against theory, rho g h, within 5% (measured 2026-12-19, each particle shifted by its own
-  // speed: +0.38% on one and on two threads; +0.54% shifted by the fastest particle's speed,
-  // +0.56% with Eq. 8's weights per step, +0.54% also without particle shifting).
+  // Against theory, rho g h, within 5% (measured 2026-12-20 with the higher-order Laplacian on
+  // 2.1 l0: +1.19% on two threads; +0.38% with Eq. 6 on 4.01 l0, the default until then).
   RecordProperty("pressure_error", std::to_string(record.error));
   EXPECT_NEAR(record.error, 0.0, 0.05);
   // Steady from step to step: half the change between successive steps, RMS, stays under 2% of
-  // rho g h (0.24% measured on one and two threads, 0.25% shifted by the fastest speed, 0.24%
-  // with the weights per step, 0.22% also without shifting; with Eq. 4's gradient 0.17%, 0.50% with
-  // divergence_relaxation = 0.5, and with the paper's unrelaxed source, divergence_relaxation = 1,
-  // the probe flipped by 3.7% every step and the bottom particles by 20%).
+  // rho g h (0.22% measured on two threads, 0.24% with Eq. 6 on 4.01 l0; with Eq. 6, Eq. 4's
+  // gradient and divergence_relaxation = 0.5 0.50%, and with the paper's unrelaxed source,
+  // divergence_relaxation = 1, the probe flipped by 3.7% every step and the bottom particles by
+  // 20%).
   RecordProperty("pressure_flip", std::to_string(record.flip));
   EXPECT_LT(record.flip, 0.02);
 
@@ -74,8 +73,8 @@ TEST(Hydrostatic, PressureIsRhoGhAndTheSurfaceStaysFlat) {
     above = mean;
   }
   // Flat surface: the second-highest particle of each column (one stray spray particle aside)
-  // lies within l0 of every other column's (0.41-0.42 l0 measured on one and on two threads, 0.31
-  // l0 with the weights per step).
+  // lies within l0 of every other column's (0.44 l0 measured on two threads, 0.42 with Eq. 6 on
+  // 4.01 l0).
   std::vector<double> tops;
   for (auto& [c, ys] : columns) {
     std::sort(ys.begin(), ys.end());
@@ -97,8 +96,9 @@ ProbeRecord still_tank_with(const std::function<void(config::Fluid&)>& option) {
   return record;
 }
 
-// Khayyer & Gotoh 2010's higher-order Laplacian on the gradient's support (re = 2.1 l0) needs no
-// relaxation of the source in still water: the paper's source (divergence_relaxation 1), where
+// Khayyer & Gotoh 2010's higher-order Laplacian on the gradient's support (re = 2.1 l0, the
+// default since 2026-12-20, set here all the same) needs no relaxation of the source in still
+// water: the paper's source (divergence_relaxation 1), where
 // Eq. 6 on its 4.01 l0 flips by 4.9% (with Eq. 4's gradient). Against rho g h within 2% (+1.05%
 // measured on one and on two threads, +1.04% shifted by the fastest speed, +1.12% without
 // particle shifting; -0.14% with Eq. 4's gradient); the flip below 1% (0.47% on one and two
@@ -116,10 +116,9 @@ TEST(Hydrostatic, HigherOrderLaplacianOnTheGradientSupportHoldsStillWaterUnrelax
 }
 
 // Khayyer & Gotoh's corrective matrix on the default gradient keeps still water at rho g h: within
-// 3% (-1.27% measured on one and on two threads, -1.35% / -1.33% shifted by the fastest speed,
-// -1.37% also with Eq. 8's weights per step, -1.26% without particle shifting; +0.38%
-// uncorrected), its flip below 0.5% of rho g h, issue 16's bound (0.33%; 0.36-0.38% by the
-// fastest speed; 0.24% uncorrected).
+// 3% (-0.77% measured on two threads, -1.27% with Eq. 6 on 4.01 l0, the default until
+// 2026-12-20; +1.19% uncorrected), its flip below 0.5% of rho g h, issue 16's bound (0.15%; 0.33%
+// with Eq. 6; 0.22% uncorrected).
 TEST(Hydrostatic, CorrectedGradientHoldsStillWater) {
   const ProbeRecord record =
       still_tank_with([](config::Fluid& f) { f.set_gradient_correction(true); });

@@ -51,20 +51,24 @@ TEST(Model, NumberDensityMatchesHandComputation) {
 }
 
 TEST(Model, LambdaIsTheWeightedMeanSquareDistance) {
-  const Model m = lattice_model(fluid());
-  double num = 0.0, den = 0.0;  // Eq. 7 by direct enumeration of the lattice within 4.01 l0
-  for (int j = -5; j <= 5; ++j)
-    for (int i = -5; i <= 5; ++i) {
-      const double r = std::hypot(i, j) * kL0;
-      if ((i || j) && r < 4.01 * kL0) {
-        const double w = 4.01 * kL0 / (0.85 * r + 0.15 * 4.01 * kL0) - 1.0;
-        num += w * r * r;
-        den += w;
+  for (const double re : {2.1, 4.01}) {  // the default radius and the paper's (Table 1)
+    mpsfem::config::Fluid cfg = fluid();
+    cfg.set_laplacian_radius(re);
+    const Model m = lattice_model(cfg);
+    double num = 0.0, den = 0.0;  // Eq. 7 by direct enumeration of the lattice within re
+    for (int j = -5; j <= 5; ++j)
+      for (int i = -5; i <= 5; ++i) {
+        const double r = std::hypot(i, j) * kL0;
+        if ((i || j) && r < re * kL0) {
+          const double w = re * kL0 / (0.85 * r + 0.15 * re * kL0) - 1.0;
+          num += w * r * r;
+          den += w;
+        }
       }
-    }
-  EXPECT_NEAR(m.lambda, num / den, 1e-15);
-  EXPECT_NEAR(m.n0_lap, den, 1e-12);
-  EXPECT_GT(m.lambda / (kL0 * kL0), 1.0);
+    EXPECT_NEAR(m.lambda, num / den, 1e-15) << "re = " << re;
+    EXPECT_NEAR(m.n0_lap, den, 1e-12) << "re = " << re;
+    EXPECT_GT(m.lambda / (kL0 * kL0), 1.0) << "re = " << re;
+  }
 }
 
 TEST(Operators, GradientOfALinearFieldIsExactInTheInterior) {
@@ -184,7 +188,9 @@ TEST(Operators, BothPpeLaplaciansAreExactForAQuadraticFieldOnTheLattice) {
       EXPECT_NEAR(ppe_laplacian(m, l, saddle), 0.0, 1e-8) << form << " at re = " << radius;
     }
   // Eq. 6's coefficient is the viscous term's Laplacian's, 2D / (n0 lambda) W.
-  const Model m = lattice_model(fluid());
+  mpsfem::config::Fluid eq6 = fluid();
+  eq6.set_laplacian_form(mpsfem::config::Fluid::EQ6);
+  const Model m = lattice_model(eq6);
   EXPECT_EQ(m.ppe_coefficient(1.3 * m.l0, 0.7), 2.0 * kDim / (m.n0_lap * m.lambda) * 0.7);
 }
 

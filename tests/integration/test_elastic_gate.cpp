@@ -30,13 +30,11 @@ double static_tip_deflection() {
 
 // Antoci et al. (2007), Fig. 8 (the measured horizontal displacement of the free end), as read in
 // docs/validation.md: the gate opens to about 4 cm around t = 0.12-0.15 s (read to about 0.5 cm
-// and 0.02 s). The coarse run peaks within 15% of 4 cm (3.58 cm measured on one and on two
-// threads; 3.57 shifted by the fastest speed, 3.56 with Eq. 8's weights per step, 3.58 also
-// without particle shifting; 3.70 at l0 = 1 mm with the weights per step) and between 0.09 and
-// 0.17 s: the experiment's window widened by the reading's 0.02 s and by the 0.03 s that the
-// particle solutions published with it peak early, as ours does (0.105 s measured, 0.112 by the
-// fastest speed). By the end of the run (0.18 s) the gate is closing again, by at
-// least 10%.
+// and 0.02 s). The coarse run peaks within 15% of 4 cm (3.61 cm measured on two threads; 3.58
+// with Eq. 6's Laplacian on 4.01 l0, the default until 2026-12-20) and between 0.09 and 0.17 s:
+// the experiment's window widened by the reading's 0.02 s and by the 0.03 s that the particle
+// solutions published with it peak early, as ours does (0.104 s measured, 0.105 with Eq. 6). By the
+// end of the run (0.18 s) the gate is closing again, by at least 10%.
 void expect_opens_as_in_the_experiment_and_recedes(const Columns& s) {
   const auto& t = s.at("t");
   const auto& dx = s.at("tip_dx");
@@ -55,8 +53,9 @@ void expect_opens_as_in_the_experiment_and_recedes(const Columns& s) {
 
 // The coupler's mismatch between the fluid's force on the gate and the load the gate receives
 // (both on the turned surface): at the free end's corners the KFBI average mixes particles of two
-// faces whose pressures differ, so it is larger than the cylinder's (measured here: mean 1.2%,
-// largest 2.2%, on one and on two threads; 4.6% at l0 = 1 mm). Over the loaded steps the mean
+// faces whose pressures differ, so it is larger than the cylinder's (measured here: mean 1.3%,
+// largest 2.2%, on two threads; 1.2% and 2.2% with Eq. 6's Laplacian on 4.01 l0; 4.6% at
+// l0 = 1 mm). Over the loaded steps the mean
 // stays below 2% and the largest below 8%.
 void expect_forces_balance(const Columns& c) {
   double sum = 0.0, worst = 0.0;

@@ -145,9 +145,9 @@ double windowed_slam_peak(const Columns& s, double l0) {
 
 // Pressure noise: past the slam (0.2 < s/D < 0.7) the fluid's own force on the body (before the
 // coupler's relaxation) changes from step to step by less than a quarter of its mean, and no
-// step is unloaded (8 mm: 9.3% and none measured, on one and on two threads; 9.1% shifting by the
-// fastest particle's speed, 13.2% with Eq. 8's weights per step instead of per unit time, 10.0%
-// with Eq. 4's gradient, and with
+// step is unloaded (8 mm: 8.2% and none measured, on one and on two threads; 9.3% with Eq. 6's
+// Laplacian on 4.01 l0, the default until 2026-12-20, 13.2% with that and Eq. 8's weights per
+// step instead of per unit time, and with
 // divergence_relaxation = 0.5 48% of the mean, the over-corrected projection flipping the
 // pressure next to the body).
 void expect_steady_load(const Result& r) {
@@ -183,8 +183,9 @@ TEST(WaterEntryRigid, HalfBuoyantCylinderSlowsAsMomentumTheoryBrackets) {
   EXPECT_GE(std::count_if(cd.begin(), cd.end(), [&](double c) { return c > 0.5 * peak; }), 3);
   // The windowed slam peak (docs/validation.md) lies below Wagner's 2 pi, the upper bound of any
   // average of the slam, and above half von Karman's pi: at 8 mm the window (2.7 ms) outlasts
-  // the slam's rise and starts one l0 before contact, which averages the peak down (2.05 on one
-  // and on two threads, measured; at 2 mm 3.39, between pi and 2 pi).
+  // the slam's rise and starts one l0 before contact, which averages the peak down (1.86 on one
+  // and on two threads, measured, 2.05 with Eq. 6 on 4.01 l0; at 2 mm 3.17, between pi and
+  // 2 pi).
   RecordProperty("depth_mm", std::to_string(1e3 * r.structure.at("penetration").back()));
   const double windowed = windowed_slam_peak(r.structure, 0.008);
   RecordProperty("windowed_slam_peak", std::to_string(windowed));
@@ -200,9 +201,10 @@ TEST(WaterEntryRigid, NeutralBuoyantCylinderPenetratesDeeper) {
 }
 
 // At constant speed the water's momentum is the added mass's, m_a(s) V: the impulse of the load
-// up to s/D = 0.1 lies between von Karman's and 1.25 times Wagner's (measured: 0.71 Wagner on one
-// and on two threads; 0.79 measured before with Eq. 8's weights per step, 0.99 with
-// divergence_relaxation = 0.5; the paper's unrelaxed source gives 1.27 and fails). Past the
+// up to s/D = 0.1 lies between von Karman's and 1.25 times Wagner's (measured: 0.58 Wagner on one
+// and on two threads, von Karman's being 0.5; 0.71 with Eq. 6's Laplacian on 4.01 l0, the default
+// until 2026-12-20, 0.99 with that and divergence_relaxation = 0.5; the paper's unrelaxed source
+// gives 1.27 and fails). Past the
 // slam the drag never vanishes: every step carries a load (the unrelaxed source leaves 6 of them
 // without).
 TEST(WaterEntryRigid, ForcedEntryImpulseIsTheAddedMassMomentum) {
@@ -269,9 +271,9 @@ double largest_flattening(const Columns& s) {
 // Table 3's shell at E = 1 GPa of frames and of plane elements (one layer of incompatible-mode
 // quads: no beam assumption): it compresses vertically and widens horizontally, subcycling below
 // its own limit (Eqs. 21-22), and the two element families agree on the flattening, the largest
-// radial displacement and the depth within 3% (measured: 11.63 / 11.64 mm, 6.82 / 6.82 mm,
-// 98.4 / 98.6 mm, within 0.2%, on one and on two threads; 103.0 / 103.1 mm deep shifting by the
-// fastest particle's speed, at 2 mm 0.1167 against 0.1195 m at 0.1 s, docs/validation.md).
+// radial displacement and the depth within 3% (measured: 11.28 / 11.31 mm, 6.37 / 6.36 mm,
+// 106.6 / 107.4 mm, within 0.8%, on two threads; with Eq. 6's Laplacian on 4.01 l0, the default
+// until 2026-12-20, 11.63 / 11.64, 6.82 / 6.82 and 98.4 / 98.6 mm; docs/validation.md).
 TEST(WaterEntryElastic, ShellOfFramesDeformsLikeTheShellOfPlaneElements) {
   const Result frames = run("water_entry_elastic_e1_frame_coarse", "structure_fem");
   const Result plane = run("water_entry_elastic_e1_plane_coarse", "structure_fem");
@@ -301,7 +303,8 @@ TEST(WaterEntryElastic, ShellOfFramesDeformsLikeTheShellOfPlaneElements) {
 // answers like a struck oscillator: amplitude I / (m omega) with omega ~ sqrt(E), the largest
 // radial displacement ~ E^-1/2. Across the coarse stiffness series (Fig. 13: E = 0.1, 0.2, 0.5,
 // 0.9, 1 GPa) the least-squares slope of log(displacement) against log(E) lies within 0.15 of
-// -1/2 (-0.555 measured on one and on two threads), and the displacement falls with E at every
+// -1/2 (-0.595 measured on two threads, -0.555 with Eq. 6's Laplacian on 4.01 l0, the default
+// until 2026-12-20), and the displacement falls with E at every
 // step (2 mm: slopes -0.59 and -0.42 over the soft and stiff halves, docs/validation.md).
 TEST(WaterEntryElastic, LargestRadialDisplacementFallsLikeTheInverseSquareRootOfE) {
   const std::vector<std::pair<double, std::string>> series = {
@@ -329,8 +332,9 @@ TEST(WaterEntryElastic, LargestRadialDisplacementFallsLikeTheInverseSquareRootOf
 }
 
 // The rigid limit: a steel shell (E = 200 GPa) of the rigid cylinder's mass, through
-// structure_fem, penetrates like structure_rigid's cylinder to 2% from 20 ms on (at most 0.50%
-// measured on one and on two threads), and stays round (0.10 mm, against 12 mm at E = 1 GPa).
+// structure_fem, penetrates like structure_rigid's cylinder to 2% from 20 ms on (at most 0.76%
+// measured on two threads, 0.50% with Eq. 6's Laplacian on 4.01 l0, the default until
+// 2026-12-20), and stays round (0.09 mm, against 11 mm at E = 1 GPa).
 TEST(WaterEntryElastic, SteelShellEntersLikeTheRigidCylinder) {
   const Result shell = run("water_entry_elastic_e200_frame_coarse", "structure_fem");
   const Result rigid = run("water_entry_rigid_half_buoyant_coarse", "structure_rigid");
@@ -355,17 +359,15 @@ TEST(WaterEntryElastic, SteelShellEntersLikeTheRigidCylinder) {
 
 // The soft shell (E = 0.1 GPa) is the strongly coupled one of the series: the water it pushes
 // aside outweighs it, and the paper's staggered step lets its load swing from step to step past
-// the slam (mean change 0.27 of the mean load, measured; 0.30 shifting by the fastest particle's
-// speed, 0.59 with Eq. 8's weights per step instead of per unit time). The implicit scheme
-// (IQN-ILS with the defaults) iterates each step to a consistent interface: the change falls to
-// 0.17, at 3.95 iterations a step (one step at the 30-iteration limit; 4.1 with the first
-// iterate of first order), and the entry itself is the same (depth 93.1 against 91.4 mm, largest
-// radial displacement 24.3 against 24.5 mm; measured on one and on two threads). Before
-// 2026-12-20, with the body one step ahead in the fluid
-// (ForcedEntryLoadIsTheSameWithTheImplicitScheme above), it measured 0.16, 3.9 iterations.
-// Regression ceilings: the implicit change below 0.2 and below 0.7 of the explicit one (measured
-// 0.62), at most 5 iterations a step on average and 3 steps at the limit; depth within 5% and
-// radial displacement within 10% of the explicit run's.
+// the slam (mean change 0.33 of the mean load, measured; 0.27 with Eq. 6's Laplacian on 4.01 l0,
+// the default until 2026-12-20). The implicit scheme (IQN-ILS with the defaults) iterates each
+// step to a consistent interface: the change falls to 0.15, at 3.58 iterations a step (none at
+// the 30-iteration limit), and the entry itself is the same (depth 94.0 against 92.9 mm, largest
+// radial displacement 25.2 against 25.2 mm; measured on two threads; with Eq. 6 0.17, 3.95
+// iterations, 93.1 against 91.4 mm). Regression ceilings: the implicit change below 0.2 and
+// below 0.7 of the explicit one (measured 0.45; 0.62 with Eq. 6), at most 5 iterations a step on
+// average and 3 steps at the limit; depth within 5% and radial displacement within 10% of the
+// explicit run's.
 double load_swing(const Columns& c) {
   const auto& f = c.at("fy_fluid");
   const auto peak = std::max_element(f.begin(), f.end()) - f.begin();
