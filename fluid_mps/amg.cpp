@@ -22,15 +22,56 @@ constexpr double kDrop = 0.04;
 // Levels this small run on one thread: their loops cost less than starting the team.
 constexpr std::size_t kParallelRows = 2000;
 
-// Row i of b - A x.
-inline double residual(const CsrMatrix& a, const std::vector<double>& x,
-                       const std::vector<double>& b, std::size_t i) {
-  double s = b[i];
-  for (std::int64_t k = a.row[i]; k < a.row[i + 1]; ++k) s -= a.val[k] * x[a.col[k]];
-  return s;
+// For each row i of slice s: done(i, b_i - (A x)_i), the slice's rows summed side by side.
+template <class Done>
+inline void slice_residual(const SlicedMatrix& a, const std::vector<double>& x,
+                           const std::vector<double>& b, std::size_t s, Done&& done) {
+  constexpr std::size_t S = SlicedMatrix::kSlice;
+  const std::size_t i0 = s * S, lanes = std::min(S, a.rows() - i0);
+  double sum[S];
+  for (std::size_t l = 0; l < S; ++l) sum[l] = l < lanes ? b[i0 + l] : 0.0;
+  for (std::int64_t p = a.start[s]; p < a.start[s + 1]; p += S)
+    for (std::size_t l = 0; l < S; ++l) sum[l] -= a.val[p + l] * x[a.col[p + l]];
+  for (std::size_t l = 0; l < lanes; ++l) done(i0 + l, sum[l]);
+}
+
+// r = b - A x, slices in parallel.
+inline void residual(const SlicedMatrix& a, const std::vector<double>& x,
+                     const std::vector<double>& b, std::vector<double>& r) {
+#pragma omp parallel for schedule(static) if (a.rows() > kParallelRows)
+  for (std::size_t s = 0; s < a.slices(); ++s)
+    slice_residual(a, x, b, s, [&](std::size_t i, double v) { r[i] = v; });
 }
 
 }  // namespace
+
+template <class Length>
+void SlicedMatrix::shape(std::size_t rows, Length&& length) {
+  row_count = rows;
+  const std::size_t count = (rows + kSlice - 1) / kSlice;
+  start.resize(count + 1);
+  start[0] = 0;
+  for (std::size_t s = 0; s < count; ++s) {
+    std::int64_t width = 0;
+    for (std::size_t i = s * kSlice; i < std::min(rows, (s + 1) * kSlice); ++i)
+      width = std::max<std::int64_t>(width, length(i));
+    start[s + 1] = start[s] + width * static_cast<std::int64_t>(kSlice);
+  }
+  col.resize(start[count]);
+  val.resize(start[count]);
+  // Padding past each row's length: the row's own column (past the last row, the slice's first
+  // row's), and 0.
+#pragma omp parallel for schedule(static) if (rows > kParallelRows)
+  for (std::size_t s = 0; s < count; ++s)
+    for (std::size_t l = 0; l < kSlice; ++l) {
+      const std::size_t i = s * kSlice + l;
+      const std::int64_t from = i < rows ? length(i) : 0;
+      for (std::int64_t p = start[s] + from * kSlice + l; p < start[s + 1]; p += kSlice) {
+        col[p] = static_cast<std::int32_t>(i < rows ? i : s * kSlice);
+        val[p] = 0.0f;
+      }
+    }
+}
 
 // A graph Laplacian of the kept pairs plus the same Dirichlet part as A: symmetric positive
 // definite, and spectrally equivalent to A, so it preconditions A's conjugate gradients at a
@@ -40,12 +81,11 @@ inline double residual(const CsrMatrix& a, const std::vector<double>& x,
 // diagonal is column i above it, in rows i - bandwidth < j < i, so each thread walks the rows of
 // its block and the bandwidth before it in order; each row then meets its entries in ascending
 // column order, as it would in a whole row. Two passes (count, then fill), rows in parallel.
-void Amg::sparsify(const CsrMatrix& u, std::size_t bandwidth, CsrMatrix& kept) {
+void Amg::sparsify(const CsrMatrix& u, std::size_t bandwidth, SlicedMatrix& kept) {
   const auto n = static_cast<std::int64_t>(u.rows());
   scale_.resize(n);
   lumped_.resize(n);
   next_.resize(n);
-  kept.row.resize(n + 1);
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i)
     scale_[i] = 1.0 / std::sqrt(static_cast<double>(u.val[u.row[i]]));
@@ -73,36 +113,36 @@ void Amg::sparsify(const CsrMatrix& u, std::size_t bandwidth, CsrMatrix& kept) {
     const std::int64_t lo = n * t / nt, hi = n * (t + 1) / nt;
     for (std::int64_t i = lo; i < hi; ++i) {
       lumped_[i] = 0.0;
-      kept.row[i + 1] = 1;  // the diagonal
+      next_[i] = 1;  // the diagonal
     }
     auto count = [&](std::int64_t i, std::int64_t j, float v) {
       if (dropped(i, j, v))
         lumped_[i] += v;
       else
-        ++kept.row[i + 1];
+        ++next_[i];
     };
     below(lo, hi, count);
     above(lo, hi, count);
   }
-  kept.row[0] = 0;
-  for (std::int64_t i = 0; i < n; ++i) kept.row[i + 1] += kept.row[i];
-  kept.col.resize(kept.row[n]);
-  kept.val.resize(kept.row[n]);
+  kept.shape(n, [&](std::size_t i) { return next_[i]; });
 #pragma omp parallel
   {
     const std::int64_t t = omp_get_thread_num(), nt = omp_get_num_threads();
     const std::int64_t lo = n * t / nt, hi = n * (t + 1) / nt;
-    auto fill = [&](std::int64_t i, std::int64_t j, float v) {
-      if (dropped(i, j, v)) return;
-      kept.col[next_[i]] = static_cast<std::int32_t>(j);
-      kept.val[next_[i]++] = v;
+    auto put = [&](std::int64_t i, std::int64_t j, float v) {
+      const std::int64_t p =
+          kept.first(i) + next_[i]++ * static_cast<std::int64_t>(SlicedMatrix::kSlice);
+      kept.col[p] = static_cast<std::int32_t>(j);
+      kept.val[p] = v;
     };
-    for (std::int64_t i = lo; i < hi; ++i) next_[i] = kept.row[i];
+    auto fill = [&](std::int64_t i, std::int64_t j, float v) {
+      if (!dropped(i, j, v)) put(i, j, v);
+    };
+    for (std::int64_t i = lo; i < hi; ++i) next_[i] = 0;
     below(lo, hi, fill);
     for (std::int64_t i = lo; i < hi; ++i) {
       const double a_ii = u.val[u.row[i]], d = a_ii + lumped_[i];
-      kept.col[next_[i]] = static_cast<std::int32_t>(i);
-      kept.val[next_[i]++] = dominant_diagonal(d > 1e-12 * a_ii ? d : a_ii);
+      put(i, i, dominant_diagonal(d > 1e-12 * a_ii ? d : a_ii));
     }
     above(lo, hi, fill);
   }
@@ -120,9 +160,11 @@ void Amg::setup(const CsrMatrix& upper, std::size_t bandwidth) {
     fine.inverse_diagonal.resize(n);
 #pragma omp parallel for schedule(static) if (n > kParallelRows)
     for (std::size_t i = 0; i < n; ++i)
-      for (std::int64_t k = fine.a.row[i]; k < fine.a.row[i + 1]; ++k)
-        if (fine.a.col[k] == static_cast<std::int32_t>(i))
-          fine.inverse_diagonal[i] = 1.0 / fine.a.val[k];
+      for (std::int64_t p = fine.a.first(i); p < fine.a.end(i); p += SlicedMatrix::kSlice)
+        if (fine.a.col[p] == static_cast<std::int32_t>(i)) {  // the padding comes after it
+          fine.inverse_diagonal[i] = 1.0 / fine.a.val[p];
+          break;
+        }
     if (used_ > 1) {  // the finest level's solution and right-hand side are apply's vectors
       fine.x.resize(n);
       fine.b.resize(n);
@@ -139,13 +181,14 @@ void Amg::setup(const CsrMatrix& upper, std::size_t bandwidth) {
   const std::size_t n = last.a.rows();
   dense_.setZero(n, n);
   for (std::size_t i = 0; i < n; ++i)
-    for (std::int64_t k = last.a.row[i]; k < last.a.row[i + 1]; ++k)
-      dense_(i, last.a.col[k]) = last.a.val[k];
+    for (std::int64_t p = last.a.first(i); p < last.a.end(i); p += SlicedMatrix::kSlice)
+      dense_(i, last.a.col[p]) += last.a.val[p];
   coarsest_.compute(dense_);
 }
 
 void Amg::build_coarse(Level& fine, Level& coarse) {
-  const CsrMatrix& a = fine.a;
+  const SlicedMatrix& a = fine.a;
+  constexpr auto S = static_cast<std::int64_t>(SlicedMatrix::kSlice);
   const std::size_t n = a.rows();
   auto strong = [&](std::size_t i, std::int64_t k, double row_max) {
     return a.col[k] != static_cast<std::int32_t>(i) && -a.val[k] >= kStrength * row_max;
@@ -154,7 +197,7 @@ void Amg::build_coarse(Level& fine, Level& coarse) {
   std::vector<float>& row_max = row_max_;
 #pragma omp parallel for schedule(static) if (n > kParallelRows)
   for (std::size_t i = 0; i < n; ++i)
-    for (std::int64_t k = a.row[i]; k < a.row[i + 1]; ++k)
+    for (std::int64_t k = a.first(i); k < a.end(i); k += S)
       if (a.col[k] != static_cast<std::int32_t>(i)) row_max[i] = std::max(row_max[i], -a.val[k]);
   // Pass 1: a free row whose strong neighbours are all free seeds an aggregate with them.
   fine.aggregate.assign(n, -1);
@@ -162,18 +205,18 @@ void Amg::build_coarse(Level& fine, Level& coarse) {
   for (std::size_t i = 0; i < n; ++i) {
     if (fine.aggregate[i] >= 0) continue;
     bool free = true;
-    for (std::int64_t k = a.row[i]; k < a.row[i + 1] && free; ++k)
+    for (std::int64_t k = a.first(i); k < a.end(i) && free; k += S)
       if (strong(i, k, row_max[i]) && fine.aggregate[a.col[k]] >= 0) free = false;
     if (!free) continue;
     fine.aggregate[i] = count;
-    for (std::int64_t k = a.row[i]; k < a.row[i + 1]; ++k)
+    for (std::int64_t k = a.first(i); k < a.end(i); k += S)
       if (strong(i, k, row_max[i])) fine.aggregate[a.col[k]] = count;
     ++count;
   }
   // Pass 2: the rest joins a strongly connected aggregate, or forms its own.
   for (std::size_t i = 0; i < n; ++i) {
     if (fine.aggregate[i] >= 0) continue;
-    for (std::int64_t k = a.row[i]; k < a.row[i + 1]; ++k)
+    for (std::int64_t k = a.first(i); k < a.end(i); k += S)
       if (strong(i, k, row_max[i]) && fine.aggregate[a.col[k]] >= 0) {
         fine.aggregate[i] = fine.aggregate[a.col[k]];
         break;
@@ -193,7 +236,8 @@ void Amg::build_coarse(Level& fine, Level& coarse) {
   // Coarse rows in parallel: each thread sums its block of aggregates into its own rows, which
   // are then copied into place (the same entries in the same order as one thread's).
   thread_rows_.resize(static_cast<std::size_t>(omp_get_max_threads()));
-  CsrMatrix& c = coarse.a;
+  SlicedMatrix& c = coarse.a;
+  length_.resize(count);
 #pragma omp parallel if (n > kParallelRows)
   {
     const std::size_t t = omp_get_thread_num(), nt = omp_get_num_threads();
@@ -203,12 +247,11 @@ void Amg::build_coarse(Level& fine, Level& coarse) {
     mine.marker.assign(count, -1);
     mine.col.clear();
     mine.val.clear();
-    mine.length.clear();
     for (std::int32_t I = lo; I < hi; ++I) {
       const auto first = static_cast<std::int32_t>(mine.col.size());
       for (std::int32_t m = start[I]; m < start[I + 1]; ++m) {
         const std::int32_t i = fine.members[m];
-        for (std::int64_t k = a.row[i]; k < a.row[i + 1]; ++k) {
+        for (std::int64_t k = a.first(i); k < a.end(i); k += S) {
           const std::int32_t J = fine.aggregate[a.col[k]];
           if (mine.marker[J] < first) {
             mine.marker[J] = static_cast<std::int32_t>(mine.col.size());
@@ -219,23 +262,18 @@ void Amg::build_coarse(Level& fine, Level& coarse) {
           }
         }
       }
-      mine.length.push_back(static_cast<std::int64_t>(mine.col.size()) - first);
+      length_[I] = static_cast<std::int32_t>(mine.col.size()) - first;
     }
 #pragma omp barrier
 #pragma omp single
-    {
-      c.row.resize(count + 1);
-      c.row[0] = 0;
-      for (std::size_t u = 0; u < nt; ++u) {
-        const std::size_t from = count * u / nt;
-        for (std::size_t r = 0; r < thread_rows_[u].length.size(); ++r)
-          c.row[from + r + 1] = c.row[from + r] + thread_rows_[u].length[r];
+    c.shape(count, [&](std::size_t I) { return length_[I]; });
+    // its implicit barrier: the layout is known
+    std::size_t from = 0;  // row I's first entry in mine
+    for (std::int32_t I = lo; I < hi; ++I)
+      for (std::int32_t e = 0; e < length_[I]; ++e, ++from) {
+        c.col[c.first(I) + e * S] = mine.col[from];
+        c.val[c.first(I) + e * S] = mine.val[from];
       }
-      c.col.resize(c.row[count]);
-      c.val.resize(c.row[count]);
-    }  // its implicit barrier: the layout is known
-    std::copy(mine.col.begin(), mine.col.end(), c.col.begin() + c.row[lo]);
-    std::copy(mine.val.begin(), mine.val.end(), c.val.begin() + c.row[lo]);
   }
 }
 
@@ -257,19 +295,21 @@ void Amg::cycle(std::size_t l) {
         continue;
       }
 #pragma omp parallel for schedule(static) if (n > kParallelRows)
-      for (std::size_t i = 0; i < n; ++i)
-        L.r[i] = L.x[i] + kOmega * L.inverse_diagonal[i] * residual(L.a, L.x, L.b, i);
+      for (std::size_t q = 0; q < L.a.slices(); ++q)
+        slice_residual(L.a, L.x, L.b, q, [&](std::size_t i, double v) {
+          L.r[i] = L.x[i] + kOmega * L.inverse_diagonal[i] * v;
+        });
       L.x.swap(L.r);
     }
   };
   smooth(true);
   Level& C = levels_[l + 1];
   const std::size_t coarse_rows = C.a.rows();
+  residual(L.a, L.x, L.b, L.r);  // restriction P^T (b - A x)
 #pragma omp parallel for schedule(static) if (n > kParallelRows)
-  for (std::size_t I = 0; I < coarse_rows; ++I) {  // restriction P^T (b - A x)
+  for (std::size_t I = 0; I < coarse_rows; ++I) {
     double s = 0.0;
-    for (std::int32_t m = L.member_start[I]; m < L.member_start[I + 1]; ++m)
-      s += residual(L.a, L.x, L.b, L.members[m]);
+    for (std::int32_t m = L.member_start[I]; m < L.member_start[I + 1]; ++m) s += L.r[L.members[m]];
     C.b[I] = s;
   }
   cycle(l + 1);
@@ -277,8 +317,7 @@ void Amg::cycle(std::size_t l) {
     // The W-cycle's second visit, on what the first left of the coarse residual (a direct
     // solve leaves none): the correction then no longer degrades with the number of levels.
     C.y.swap(C.x);
-#pragma omp parallel for schedule(static) if (coarse_rows > kParallelRows)
-    for (std::size_t I = 0; I < coarse_rows; ++I) C.r[I] = residual(C.a, C.y, C.b, I);
+    residual(C.a, C.y, C.b, C.r);
     C.b.swap(C.r);
     cycle(l + 1);
 #pragma omp parallel for schedule(static) if (coarse_rows > kParallelRows)
