@@ -40,6 +40,9 @@ class NeighborList {
           visit(cell_particles_[k]);
   }
 
+  // Every particle, sorted by cell (stable), as of the last build.
+  const std::vector<std::int32_t>& by_cell() const { return cell_particles_; }
+
   // Fluid particles [first, last) sorted by cell: the permutation new -> old.
   void cell_order(const Particles& ps, std::size_t first, std::size_t last,
                   std::vector<std::int32_t>& order);

@@ -225,8 +225,11 @@ void Solver::number_density_and_surface() {
 void Solver::assemble_ppe(double dt) {
   const config::Fluid& f = cfg_.fluid();
   const std::size_t n = ps_.size();
+  // Rows in cell order, the walls' particles among the fluid's as they lie, so that a row's
+  // neighbours are near it in the numbering: the matrix's bandwidth is then about two rows of
+  // cells (in particle order the walls, stored first, reach the last fluid rows).
   std::int32_t rows = 0;
-  for (std::size_t i = 0; i < n; ++i) {
+  for (const std::int32_t i : neighbors_.by_cell()) {
     const bool unknown = ps_.kind[i] != Kind::Ghost && !ps_.surface[i];
     row_of_[i] = unknown ? rows++ : -1;
   }
