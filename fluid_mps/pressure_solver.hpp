@@ -17,8 +17,9 @@ class Amg;
 
 namespace mpsfem::mps {
 
-// Coefficients in single precision: the products that dominate the solve are bound by memory
-// traffic, and kernel weights need no more than 7 digits. Vectors and sums stay in double.
+// Coefficients in single precision: once the matrix outgrows the cache the products that dominate
+// the solve are bound by memory traffic, and kernel weights need no more than 7 digits. Vectors
+// and sums stay in double.
 struct CsrMatrix {
   std::vector<std::int64_t> row{0};
   std::vector<std::int32_t> col;
