@@ -35,12 +35,18 @@ inline void slice_residual(const SlicedMatrix& a, const std::vector<double>& x,
   for (std::size_t l = 0; l < lanes; ++l) done(i0 + l, sum[l]);
 }
 
-// r = b - A x, slices in parallel.
+// done(i, b_i - (A x)_i) for every row, slices in parallel.
+template <class Done>
+inline void for_each_residual(const SlicedMatrix& a, const std::vector<double>& x,
+                              const std::vector<double>& b, Done&& done) {
+#pragma omp parallel for schedule(static) if (a.rows() > kParallelRows)
+  for (std::size_t s = 0; s < a.slices(); ++s) slice_residual(a, x, b, s, done);
+}
+
+// r = b - A x.
 inline void residual(const SlicedMatrix& a, const std::vector<double>& x,
                      const std::vector<double>& b, std::vector<double>& r) {
-#pragma omp parallel for schedule(static) if (a.rows() > kParallelRows)
-  for (std::size_t s = 0; s < a.slices(); ++s)
-    slice_residual(a, x, b, s, [&](std::size_t i, double v) { r[i] = v; });
+  for_each_residual(a, x, b, [&](std::size_t i, double v) { r[i] = v; });
 }
 
 }  // namespace
@@ -182,7 +188,7 @@ void Amg::setup(const CsrMatrix& upper, std::size_t bandwidth) {
   dense_.setZero(n, n);
   for (std::size_t i = 0; i < n; ++i)
     for (std::int64_t p = last.a.first(i); p < last.a.end(i); p += SlicedMatrix::kSlice)
-      dense_(i, last.a.col[p]) += last.a.val[p];
+      dense_(i, last.a.col[p]) += last.a.val[p];  // padding adds 0 to the diagonal
   coarsest_.compute(dense_);
 }
 
@@ -270,9 +276,9 @@ void Amg::build_coarse(Level& fine, Level& coarse) {
     // its implicit barrier: the layout is known
     std::size_t from = 0;  // row I's first entry in mine
     for (std::int32_t I = lo; I < hi; ++I)
-      for (std::int32_t e = 0; e < length_[I]; ++e, ++from) {
-        c.col[c.first(I) + e * S] = mine.col[from];
-        c.val[c.first(I) + e * S] = mine.val[from];
+      for (std::int64_t k = c.first(I), e = 0; e < length_[I]; k += S, ++e, ++from) {
+        c.col[k] = mine.col[from];
+        c.val[k] = mine.val[from];
       }
   }
 }
@@ -294,11 +300,9 @@ void Amg::cycle(std::size_t l) {
         for (std::size_t i = 0; i < n; ++i) L.x[i] = kOmega * L.inverse_diagonal[i] * L.b[i];
         continue;
       }
-#pragma omp parallel for schedule(static) if (n > kParallelRows)
-      for (std::size_t q = 0; q < L.a.slices(); ++q)
-        slice_residual(L.a, L.x, L.b, q, [&](std::size_t i, double v) {
-          L.r[i] = L.x[i] + kOmega * L.inverse_diagonal[i] * v;
-        });
+      for_each_residual(L.a, L.x, L.b, [&](std::size_t i, double v) {
+        L.r[i] = L.x[i] + kOmega * L.inverse_diagonal[i] * v;
+      });
       L.x.swap(L.r);
     }
   };
