@@ -15,20 +15,16 @@ export OMP_NUM_THREADS=2 MPSFEM_BUILD_DIR=$build
 for name in water_entry_elastic_e1_frame_coarse water_entry_elastic_e1_plane_coarse; do
   "$root/scripts/run" "$name" --output "$work/$name" --no-build >"$work/$name.txt" 2>&1 ||
     { cat "$work/$name.txt"; echo "FAIL: $name did not run"; exit 1; }
-  xvfb-run -a pvbatch "$root/tests/integration/paraview_check.py" "$work/$name" "$work/$name.png" >"$work/check.txt" 2>&1
+  # -noreset: by default Xvfb resets when its last client disconnects, and pvbatch opens and
+  # closes the display several times; its next XOpenDisplay, landing in that reset, fails and VTK
+  # aborts ("bad X server connection"). 7 of 20 runs of a one-sphere render failed so, 0 of 30
+  # with -noreset (2026-12-20): the reason this test once failed, not the machine's load.
+  xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" \
+    pvbatch "$root/tests/integration/paraview_check.py" "$work/$name" "$work/$name.png" >"$work/check.txt" 2>&1
   code=$?
-  # ParaView aborts (SIGABRT, code 134) when it cannot open its window on the X server, which
-  # happened once in about ten runs on a loaded machine, after every reader check had passed, and
-  # twice in a row once (2026-12-20, under the sanitizers' load): that is the X server's, not the
-  # results'. Up to two more tries then, each said so.
-  for again in 1 2; do
-    [ "$code" -gt 128 ] && ! grep -q "^FAIL" "$work/check.txt" || break
-    echo "paraview.sh: pvbatch died of signal $((code - 128)); trying again ($again of 2)"
-    xvfb-run -a pvbatch "$root/tests/integration/paraview_check.py" "$work/$name" "$work/$name.png" >"$work/check.txt" 2>&1
-    code=$?
-  done
   grep -E "^(paraview_check|FAIL)" "$work/check.txt"
-  [ "$code" -eq 0 ] || { tail -n 20 "$work/check.txt"; echo "FAIL: $name in ParaView"; exit 1; }
+  # On a failure, the messages without the stack trace's frames.
+  [ "$code" -eq 0 ] || { grep -v "^ *[0-9]* *0x" "$work/check.txt" | tail -n 20; echo "FAIL: $name in ParaView"; exit 1; }
   # The interface arrays: the fluid's interface particles carry unit normals pointing out of
   # the cylinder (every other particle 0); the structure's nodal fluid load sums to the fluid
   # force in its series at each snapshot (to the series' 12 digits).
