@@ -229,13 +229,12 @@ void Solver::assemble_ppe(double dt) {
   // neighbours are near it in the numbering: the matrix's bandwidth is then about two rows of
   // cells (in particle order the walls, stored first, reach the last fluid rows).
   std::int32_t rows = 0;
+  particle_of_row_.resize(n);  // its first `rows` entries are used
   for (const std::int32_t i : neighbors_.by_cell()) {
     const bool unknown = ps_.kind[i] != Kind::Ghost && !ps_.surface[i];
-    row_of_[i] = unknown ? rows++ : -1;
+    row_of_[i] = unknown ? rows : -1;
+    if (unknown) particle_of_row_[rows++] = i;
   }
-  particle_of_row_.resize(rows);
-  for (std::size_t i = 0; i < n; ++i)
-    if (row_of_[i] >= 0) particle_of_row_[row_of_[i]] = static_cast<std::int32_t>(i);
   ppe_.row.resize(rows + 1);
   rhs_.resize(rows);
   unknowns_.resize(rows);
@@ -427,36 +426,51 @@ void Solver::check_health() const {
         outside(ps_.r[0][i], ps_.r[1][i]))
       fail("body particle", i, "the body left the tank");
   }
-  for (std::size_t i = ps_.first_fluid; i < ps_.size(); ++i) {
-    const double x = ps_.r[0][i], y = ps_.r[1][i], speed = std::hypot(ps_.u[0][i], ps_.u[1][i]);
-    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(speed) || !std::isfinite(ps_.p[i]))
-      fail("fluid particle", i, "a non-finite value");
-    if (outside(x, y)) fail("fluid particle", i, "left the tank");
+  // The first fluid particle (lowest index, whatever the thread count) that is not finite or has
+  // left the tank, and the first faster than the runaway limit (reported last: a body or tank
+  // breach usually flings particles too, and is the better diagnosis).
+  const std::size_t n = ps_.size();
+  const double limit2 = runaway_speed_ * runaway_speed_;
+  std::size_t broken = n, runaway = n;
+#pragma omp parallel for schedule(static) reduction(min : broken, runaway)
+  for (std::size_t i = ps_.first_fluid; i < n; ++i) {
+    const double x = ps_.r[0][i], y = ps_.r[1][i], u = ps_.u[0][i], v = ps_.u[1][i];
+    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(u) || !std::isfinite(v) ||
+        !std::isfinite(ps_.p[i]) || outside(x, y))
+      broken = std::min(broken, i);
+    if (u * u + v * v > limit2) runaway = std::min(runaway, i);
+  }
+  if (broken < n) {
+    const double x = ps_.r[0][broken], y = ps_.r[1][broken];
+    const bool finite = std::isfinite(x) && std::isfinite(y) && std::isfinite(ps_.u[0][broken]) &&
+                        std::isfinite(ps_.u[1][broken]) && std::isfinite(ps_.p[broken]);
+    fail("fluid particle", broken, finite ? "left the tank" : "a non-finite value");
   }
   // Inside a closed solid (an obstacle or the body): nearer to one of its ghosts than to any of
   // its wall particles, which are its outermost layer.
   const std::size_t closed = scene_.first_closed, solids_end = ps_.first_fluid;
-  if (closed == solids_end) return check_speeds();
   std::int64_t inside = -1, solid = -1;
+  if (closed < solids_end) {
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = ps_.first_fluid; i < ps_.size(); ++i) {
-    double nearest = std::numeric_limits<double>::infinity();
-    std::int32_t which = -1;
-    for (const std::int32_t* jp = neighbors_.begin(i); jp != neighbors_.end(i); ++jp) {
-      const std::size_t j = *jp;
-      if (j < closed || j >= solids_end) continue;
-      const double dx = ps_.r[0][j] - ps_.r[0][i], dy = ps_.r[1][j] - ps_.r[1][i];
-      const double r2 = dx * dx + dy * dy;
-      if (r2 < nearest) {
-        nearest = r2;
-        which = *jp;
+    for (std::size_t i = ps_.first_fluid; i < n; ++i) {
+      double nearest = std::numeric_limits<double>::infinity();
+      std::int32_t which = -1;
+      for (const std::int32_t* jp = neighbors_.begin(i); jp != neighbors_.end(i); ++jp) {
+        const std::size_t j = *jp;
+        if (j < closed || j >= solids_end) continue;
+        const double dx = ps_.r[0][j] - ps_.r[0][i], dy = ps_.r[1][j] - ps_.r[1][i];
+        const double r2 = dx * dx + dy * dy;
+        if (r2 < nearest) {
+          nearest = r2;
+          which = *jp;
+        }
       }
-    }
-    if (which >= 0 && ps_.kind[which] == Kind::Ghost) {
+      if (which >= 0 && ps_.kind[which] == Kind::Ghost) {
 #pragma omp critical(inside_solid)
-      if (inside < 0 || static_cast<std::int64_t>(i) < inside) {
-        inside = static_cast<std::int64_t>(i);
-        solid = which;
+        if (inside < 0 || static_cast<std::int64_t>(i) < inside) {
+          inside = static_cast<std::int64_t>(i);
+          solid = which;
+        }
       }
     }
   }
@@ -464,20 +478,11 @@ void Solver::check_health() const {
     fail("fluid particle", static_cast<std::size_t>(inside),
          static_cast<std::size_t>(solid) >= ps_.first_body ? "got inside the body"
                                                            : "got inside an obstacle");
-  check_speeds();
-}
-
-// Speeds last: a body or tank breach usually flings particles too, and is the better diagnosis.
-void Solver::check_speeds() const {
-  const double limit = runaway_speed_;
-  for (std::size_t i = ps_.first_fluid; i < ps_.size(); ++i) {
-    const double speed = std::hypot(ps_.u[0][i], ps_.u[1][i]);
-    if (speed > limit)
-      fail("fluid particle", i,
-           "speed " + std::to_string(speed) + " m/s above the runaway limit " +
-               std::to_string(limit) +
-               " m/s (fluid.max_velocity, or 10 times the scene's reference speed)");
-  }
+  if (runaway < n)
+    fail("fluid particle", runaway,
+         "speed " + std::to_string(std::hypot(ps_.u[0][runaway], ps_.u[1][runaway])) +
+             " m/s above the runaway limit " + std::to_string(runaway_speed_) +
+             " m/s (fluid.max_velocity, or 10 times the scene's reference speed)");
 }
 
 void Solver::save(CheckpointWriter& w) const {
@@ -511,7 +516,7 @@ void Solver::load(const CheckpointReader& r) {
                            offsets.back() != static_cast<std::int64_t>(indices.size()) ||
                            !std::is_sorted(offsets.begin(), offsets.end())))
     r.refuse("neighbor_offsets", "not the offsets of " + std::to_string(n) + " particles' lists");
-  ps_.truncate(n);
+  ps_.resize(n);
   std::size_t k = 0;
   for_each_state_field(ps_,
                        [&](const char*, std::vector<double>& v) { v = std::move(fields[k++]); });
@@ -547,14 +552,14 @@ void Solver::drain() {
     ++kept;
   }
   if (kept == ps_.size()) return;
-  ps_.truncate(kept);
+  ps_.resize(kept);
   neighbors_built_ = false;  // the last lists name particles that are gone: no viscosity now
 }
 
 void Solver::step(double dt) {
   double t0 = wall_seconds();
   // The state at the start of the step (copies into storage kept from the last step).
-  start_.particles = ps_;
+  start_.particles.assign(ps_);
   start_.time = time_;
   start_.steps = steps_;
   if (repeatable_) {

@@ -100,7 +100,6 @@ class Solver {
   // Removes the fluid beyond fluid.outflow_x and the spray that flew out over a wall.
   void drain();
   void check_health() const;
-  void check_speeds() const;
   [[noreturn]] void fail(const char* who, std::size_t i, const std::string& what) const;
 
   const config::Case cfg_;  // a copy: the solver may outlive the case it came from
