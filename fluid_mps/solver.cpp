@@ -262,6 +262,7 @@ void Solver::assemble_ppe(double dt) {
                                 step_over(f.divergence_relaxation_time(), dt)),
                gamma = std::min(f.gamma(), std::pow(step_over(f.density_relaxation_time(), dt), 2));
   const bool number_density_rate = f.source_divergence() == config::Fluid::NUMBER_DENSITY_RATE;
+  const bool compensating = f.error_compensating_source();
 #pragma omp parallel for schedule(static)
   for (std::int32_t row = 0; row < rows; ++row) {
     const std::size_t i = particle_of_row_[row];
@@ -298,8 +299,11 @@ void Solver::assemble_ppe(double dt) {
         number_density_rate
             ? number_density_rate_divergence(ps_, neighbors_, i, model_.re_small, model_.rate_norm)
             : velocity_divergence(ps_, neighbors_, i, model_.re_small, model_.n0_small);
-    const double source = alpha * (1.0 - gamma) * rho / dt * div -
-                          gamma * rho / (dt * dt) * (ps_.n[i] - model_.n0_small) / model_.n0_small;
+    const double e = (ps_.n[i] - model_.n0_small) / model_.n0_small;
+    // Eq. 8's weights, or Khayyer & Gotoh 2011's error-compensating ones (ECS), per particle.
+    const double divergence_weight = compensating ? 1.0 + std::fabs(e) : alpha * (1.0 - gamma),
+                 density_weight = compensating ? std::fabs(dt * div) : gamma;
+    const double source = divergence_weight * rho / dt * div - density_weight * rho / (dt * dt) * e;
     rhs_[row] = -source;
     unknowns_[row] = ps_.p[i];  // warm start
   }

@@ -42,7 +42,8 @@ TEST(Hydrostatic, PressureIsRhoGhAndTheSurfaceStaysFlat) {
   const double l0 = cfg.fluid().l0();
   const ProbeRecord record = run_and_probe(cfg, solver);
   // Against theory, rho g h, within 5% (measured 2026-12-20 with the higher-order Laplacian on
-  // 2.1 l0: +1.19% on two threads; +0.38% with Eq. 6 on 4.01 l0, the default until then).
+  // 2.1 l0: +1.35% on one and on two threads with the PPE's rows in cell order, +1.19% before;
+  // +0.38% with Eq. 6 on 4.01 l0, the default until then).
   RecordProperty("pressure_error", std::to_string(record.error));
   EXPECT_NEAR(record.error, 0.0, 0.05);
   // Steady from step to step: half the change between successive steps, RMS, stays under 2% of
@@ -124,6 +125,19 @@ TEST(Hydrostatic, CorrectedGradientHoldsStillWater) {
       still_tank_with([](config::Fluid& f) { f.set_gradient_correction(true); });
   EXPECT_NEAR(record.error, 0.0, 0.03);
   EXPECT_LT(record.flip, 0.005);
+}
+
+// Khayyer & Gotoh 2011's error-compensating source (fluid.error_compensating_source) in place
+// of Eq. 8's relaxed weights holds still water unrelaxed: against rho g h within 1% (-0.18%
+// measured on one and on two threads), the flip below 1% (0.63% on one thread, 0.53% on two:
+// above issue 16's 0.5%, which the defaults meet with 0.21%). Next to a moving body its
+// unrelaxed divergence term flips the load by half its mean (docs/validation.md, "The
+// error-compensating source"): an option, not the default.
+TEST(Hydrostatic, ErrorCompensatingSourceHoldsStillWater) {
+  const ProbeRecord record =
+      still_tank_with([](config::Fluid& f) { f.set_error_compensating_source(true); });
+  EXPECT_NEAR(record.error, 0.0, 0.01);
+  EXPECT_LT(record.flip, 0.01);
 }
 
 }  // namespace
