@@ -11,9 +11,15 @@ namespace {
 
 constexpr std::size_t kCoarsest = 100;   // rows solved directly
 constexpr double kStrength = 0.5;        // strong: |a_ij| >= kStrength max_k |a_ik|
-constexpr double kOmega = 0.6;           // Jacobi damping
-constexpr int kSweeps = 2;               // pre- and post-smoothing sweeps
-constexpr double kOverCorrection = 1.6;  // plain aggregation under-corrects smooth errors
+// Jacobi damping. Every level is weakly diagonally dominant, so lambda_max(D^-1 A) <= 2
+// (Gershgorin) and a sweep contracts for any omega < 1. The higher-order Laplacian's PPE has
+// lambda_max(D^-1 A) of about 1.44, where 0.9 damps its upper modes faster than 0.6 did
+// (docs/performance.md, "The smoother's damping").
+constexpr double kOmega = 0.9;
+constexpr int kSweeps = 2;  // pre- and post-smoothing sweeps
+// Plain aggregation's piecewise-constant prolongation under-corrects smooth errors: the coarse
+// correction is scaled up (the cycle stays symmetric, so conjugate gradients still apply).
+constexpr double kOverCorrection = 2.0;
 // The cycle runs on the PPE's nearest ring only: entries with |a_ij| >= kDrop sqrt(a_ii a_jj)
 // (on the lattice the 8 nearest of the Laplacian's 12 neighbours at 2.1 l0, or of its 48 at
 // 4.01 l0), the rest lumped onto the diagonal so that row sums, and with them the smooth modes'

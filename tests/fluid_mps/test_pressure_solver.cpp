@@ -129,8 +129,10 @@ TEST(PressureSolver, EveryPreconditionerRecoversTheExactPressure) {
 // Multigrid's defining property: the iteration count does not grow with the resolution, while
 // incomplete Cholesky's grows like the lattice side (here 4x the side: about 2x, at least 1.5x).
 // The W-cycle's count does not grow with the number of levels either: no more iterations on
-// 320 x 320 (5 levels) than on 40 x 40 (2). Measured 19 / 18 / 18 at sides 40 / 160 / 320 on two
-// threads (the test passes on one too); the V-cycle took 20 / 19 / 22 and fails it.
+// 320 x 320 (5 levels) than on 40 x 40 (2). Measured 19 / 19 / 19 at sides 40 / 160 / 320 on two
+// threads with Jacobi's damping 0.9 and the coarse correction scaled by 2.0 (19 / 18 / 18 with
+// 0.6 and 1.6, the defaults until 2026-12-20; the test passes on one thread too); the V-cycle
+// took 20 / 19 / 22 and fails it.
 TEST(PressureSolver, MultigridIterationsDoNotGrowWithTheResolution) {
   double error = 0.0;
   const int amg_coarse = solve(40, config::Fluid::ALGEBRAIC_MULTIGRID, &error).iterations;
