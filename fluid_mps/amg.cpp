@@ -9,8 +9,8 @@ namespace mpsfem::mps {
 
 namespace {
 
-constexpr std::size_t kCoarsest = 100;   // rows solved directly
-constexpr double kStrength = 0.5;        // strong: |a_ij| >= kStrength max_k |a_ik|
+constexpr std::size_t kCoarsest = 100;  // rows solved directly
+constexpr double kStrength = 0.5;       // strong: |a_ij| >= kStrength max_k |a_ik|
 // Jacobi damping. Every level is weakly diagonally dominant, so lambda_max(D^-1 A) <= 2
 // (Gershgorin) and a sweep contracts for any omega < 1. The higher-order Laplacian's PPE has
 // lambda_max(D^-1 A) of about 1.44, where 0.9 damps its upper modes faster than 0.6 did
