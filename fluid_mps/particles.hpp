@@ -37,29 +37,6 @@ struct Particles {
     surface.resize(count);
   }
   std::size_t body_count() const { return first_fluid - first_body; }
-  // *this = from, every field in one parallel pass (a plain assignment copies them one by one on
-  // one thread); no allocation once the sizes match.
-  void assign(const Particles& from) {
-    const std::size_t count = from.size();
-    resize(count);
-    first_body = from.first_body;
-    first_fluid = from.first_fluid;
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < count; ++i) {
-      for (int d = 0; d < kDim; ++d) {
-        r[d][i] = from.r[d][i];
-        u[d][i] = from.u[d][i];
-      }
-      p[i] = from.p[i];
-      n[i] = from.n[i];
-      kind[i] = from.kind[i];
-      surface[i] = from.surface[i];
-      parent_a[i] = from.parent_a[i];
-      parent_b[i] = from.parent_b[i];
-      parent_weight[i] = from.parent_weight[i];
-    }
-  }
-
   void add(Kind k, const std::array<double, kDim>& position, std::int32_t a = -1,
            std::int32_t b = -1, double w = 0.0) {
     for (int d = 0; d < kDim; ++d) {

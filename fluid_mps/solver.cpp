@@ -435,21 +435,19 @@ void Solver::check_health() const {
   // breach usually flings particles too, and is the better diagnosis).
   const std::size_t n = ps_.size();
   const double limit2 = runaway_speed_ * runaway_speed_;
+  auto finite = [&](std::size_t i) {
+    return std::isfinite(ps_.r[0][i]) && std::isfinite(ps_.r[1][i]) && std::isfinite(ps_.u[0][i]) &&
+           std::isfinite(ps_.u[1][i]) && std::isfinite(ps_.p[i]);
+  };
   std::size_t broken = n, runaway = n;
 #pragma omp parallel for schedule(static) reduction(min : broken, runaway)
   for (std::size_t i = ps_.first_fluid; i < n; ++i) {
-    const double x = ps_.r[0][i], y = ps_.r[1][i], u = ps_.u[0][i], v = ps_.u[1][i];
-    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(u) || !std::isfinite(v) ||
-        !std::isfinite(ps_.p[i]) || outside(x, y))
-      broken = std::min(broken, i);
+    const double u = ps_.u[0][i], v = ps_.u[1][i];
+    if (!finite(i) || outside(ps_.r[0][i], ps_.r[1][i])) broken = std::min(broken, i);
     if (u * u + v * v > limit2) runaway = std::min(runaway, i);
   }
-  if (broken < n) {
-    const double x = ps_.r[0][broken], y = ps_.r[1][broken];
-    const bool finite = std::isfinite(x) && std::isfinite(y) && std::isfinite(ps_.u[0][broken]) &&
-                        std::isfinite(ps_.u[1][broken]) && std::isfinite(ps_.p[broken]);
-    fail("fluid particle", broken, finite ? "left the tank" : "a non-finite value");
-  }
+  if (broken < n)
+    fail("fluid particle", broken, finite(broken) ? "left the tank" : "a non-finite value");
   // Inside a closed solid (an obstacle or the body): nearer to one of its ghosts than to any of
   // its wall particles, which are its outermost layer.
   const std::size_t closed = scene_.first_closed, solids_end = ps_.first_fluid;
@@ -563,7 +561,7 @@ void Solver::drain() {
 void Solver::step(double dt) {
   double t0 = wall_seconds();
   // The state at the start of the step (copies into storage kept from the last step).
-  start_.particles.assign(ps_);
+  start_.particles = ps_;
   start_.time = time_;
   start_.steps = steps_;
   if (repeatable_) {
