@@ -104,8 +104,9 @@ TEST(DamBreak, SurgeFrontWithShiftingByTheFastestSpeedKeepsMartinAndMoyceSpeed) 
 // between its points there): 1.278 and 1.362, 6.6% apart, the experiment's own spread and more
 // than the 2% issue 16 asks of a single column. A check against the experiment with the
 // spread as its tolerance: the run's speed lies between the columns' (measured 1.332 on one and
-// on two threads, +0.9% of their mean; 1.349 and 1.346 at 4 and 2 mm; with Eq. 6 on 4.01 l0,
-// the default until 2026-12-20, 1.326, 1.356 and 1.303 in today's build, docs/validation.md).
+// on two threads, +0.9% of their mean; 1.354 and 1.391 at 4 and 2 mm, the 2 mm one above the
+// band; with Eq. 6 on 4.01 l0, the default until 2026-12-20, 1.321 at 2 mm; docs/validation.md,
+// "The late front speed at 2 mm, remeasured"). It checks the coarse case only.
 TEST(DamBreak, LateFrontSpeedLiesBetweenMartinAndMoyceColumns) {
   const auto small = mpsfem::testing::reference_points("dam_break_martin_moyce_1952.csv", "1.125");
   const auto large = mpsfem::testing::reference_points("dam_break_martin_moyce_1952.csv", "2.25");
