@@ -23,7 +23,20 @@ const double kAddedMass = kRho * std::numbers::pi * kR * kR;  // 5.0 x kMass
 // (m + m_a) a = (rho pi R^2 - m) g
 const double kExact = kG * (kAddedMass - kMass) / (kAddedMass + kMass);
 
-// The case with each {from, to} replacement made, written into a folder of its own.
+// The folder of this process's case variants, removed when the process exits.
+const std::string& variant_dir() {
+  static const struct Dir {
+    std::string path = ::testing::TempDir() + "/implicit_cases_" + std::to_string(::getpid());
+    Dir() { std::filesystem::create_directories(path); }
+    ~Dir() {
+      std::error_code ignored;
+      std::filesystem::remove_all(path, ignored);
+    }
+  } dir;
+  return dir.path;
+}
+
+// The case with each {from, to} replacement made, written into variant_dir().
 std::string variant(const std::string& tag,
                     const std::vector<std::pair<std::string, std::string>>& changes) {
   std::ifstream in(std::string(MPSFEM_SOURCE_DIR) + "/tests/cases/standin_added_mass.case");
@@ -35,9 +48,7 @@ std::string variant(const std::string& tag,
     EXPECT_NE(at, std::string::npos) << from;
     if (at != std::string::npos) s.replace(at, from.size(), to);
   }
-  const std::string dir = ::testing::TempDir() + "/implicit_cases_" + std::to_string(::getpid());
-  std::filesystem::create_directories(dir);
-  const std::string path = dir + "/" + tag + ".case";
+  const std::string path = variant_dir() + "/" + tag + ".case";
   std::ofstream(path) << s;
   return path;
 }
