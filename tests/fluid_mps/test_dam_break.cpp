@@ -55,9 +55,9 @@ TEST(DamBreak, SurgeFrontFollowsTheExperiment) {
   ASSERT_GE(data.size(), 8u) << "reference data not found beside the repository";
   const double rms = relative_rms(surge_front(), data, 0.0);
   RecordProperty("relative_rms", std::to_string(rms));
-  // A regression ceiling, not a check against the experiment: 9.84% measured on one and on two
-  // threads with the higher-order Laplacian on 2.1 l0 (9.13% with Eq. 6 on 4.01 l0, the default
-  // until 2026-12-20; 9.03% with that and Eq. 4's gradient).
+  // A regression ceiling, not a check against the experiment: 9.90% measured on one and on two
+  // threads (2026-12-22; 9.84% with particle shifting, the default until then; 9.13% with Eq. 6
+  // on 4.01 l0, the default until 2026-12-20; 9.03% with that and Eq. 4's gradient).
   // Koshizuka & Oka's front falls behind the run's more and more (0.03 of T at T = 0.8, 0.36 at T
   // = 2.7) where Martin & Moyce's keeps one lead (next test; docs/validation.md), so a raw RMS
   // mixes the experiments' start with their speed; 10% catches a solver that got worse.
@@ -66,9 +66,10 @@ TEST(DamBreak, SurgeFrontFollowsTheExperiment) {
 
 // Martin & Moyce's larger column (a = 2.25 in) runs at the run's speed once their later start
 // is taken out: the best shift of their time axis leaves an RMS under the 3% issue 16 asks,
-// a check against the experiment with 1.0 point of margin over the 2.04% measured on one and
-// on two threads (best shift +0.190; 1.1% and 1.2% at 4 and 2 mm with +0.27 and +0.29; with
-// Eq. 6 on 4.01 l0, the default until 2026-12-20, 1.66% at +0.186). The shift is a
+// a check against the experiment with 0.9 point of margin over the 2.05% measured on one and
+// on two threads (2026-12-22, best shift +0.191; 2.04% at +0.190 with particle shifting, the
+// default until then; at 4 and 2 mm docs/validation.md; with Eq. 6 on 4.01 l0, the default
+// until 2026-12-20, 1.66% at +0.186). The shift is a
 // start delay of the experiment, so it must be positive, and below 0.4 (20 ms at that scale).
 void expect_martin_and_moyce_after_their_start(
     const std::vector<std::pair<double, double>>& front) {
@@ -90,26 +91,25 @@ TEST(DamBreak, SurgeFrontKeepsMartinAndMoyceSpeedAfterTheirStart) {
   expect_martin_and_moyce_after_their_start(surge_front());
 }
 
-// The same with every particle shifted by the fastest particle's speed (fluid.shifting_speed
-// FASTEST, Xu et al. 2009's scale, the default until 2026-12-19): the same check against the
-// experiment, 2.03% measured after a shift of +0.189 on one and on two threads (1.64% with
-// Eq. 6 on 4.01 l0).
+// The same with particle shifting (fluid.particle_shifting 0.01, on by default 2026-12-18 to
+// -22) by the fastest particle's speed (fluid.shifting_speed FASTEST, Xu et al. 2009's scale):
+// the same check against the experiment, 2.03% measured after a shift of +0.189 on one and on
+// two threads (1.64% with Eq. 6 on 4.01 l0).
 TEST(DamBreak, SurgeFrontWithShiftingByTheFastestSpeedKeepsMartinAndMoyceSpeed) {
-  expect_martin_and_moyce_after_their_start(
-      surge_front([](config::Fluid& f) {
-        f.set_particle_shifting(0.01);
-        f.set_shifting_speed(config::Fluid::FASTEST);
-      }));
+  expect_martin_and_moyce_after_their_start(surge_front([](config::Fluid& f) {
+    f.set_particle_shifting(0.01);
+    f.set_shifting_speed(config::Fluid::FASTEST);
+  }));
 }
 
 // The late front speed against both of Martin & Moyce's columns over one window, that of the
 // larger column's points in 1.5 <= T <= 3.1 (T = 1.997-2.547; the smaller column read linearly
 // between its points there): 1.278 and 1.362, 6.6% apart, the experiment's own spread and more
 // than the 2% issue 16 asks of a single column. A check against the experiment with the
-// spread as its tolerance: the run's speed lies between the columns' (measured 1.332 on one and
-// on two threads, +0.9% of their mean; 1.354 and 1.391 at 4 and 2 mm, the 2 mm one above the
-// band; with Eq. 6 on 4.01 l0, the default until 2026-12-20, 1.321 at 2 mm; docs/validation.md,
-// "The late front speed at 2 mm, remeasured"). It checks the coarse case only.
+// spread as its tolerance: the run's speed lies between the columns' (measured 1.340 on one and
+// on two threads, +1.5% of their mean, 2026-12-22; 1.325 and 1.328 at 4 and 2 mm. With particle
+// shifting, the default until then, 1.332, 1.354 and 1.391, the 2 mm one above the band;
+// docs/validation.md, "Particle shifting off as the default"). It checks the coarse case only.
 TEST(DamBreak, LateFrontSpeedLiesBetweenMartinAndMoyceColumns) {
   const auto small = mpsfem::testing::reference_points("dam_break_martin_moyce_1952.csv", "1.125");
   const auto large = mpsfem::testing::reference_points("dam_break_martin_moyce_1952.csv", "2.25");
@@ -131,15 +131,15 @@ TEST(DamBreak, LateFrontSpeedLiesBetweenMartinAndMoyceColumns) {
 // Lobovsky et al.'s dam break at H / 40: the pressure on the end wall at their sensors P1, P3 and
 // P4 (3, 30 and 80 mm above the floor) against their measurement, in T = t sqrt(g/H) and P = p /
 // (rho g H). Checks against the experiment: the front strikes the wall within 0.25 of T of their
-// impact at P1 (T = 2.43; measured +0.11 here on one and on two threads, +0.06 at H / 80); while
-// the water piles up against the wall (3.5 <= T < 5.5) the load on the wall's lowest 80 mm, the
-// trapezoidal integral of the three sensors' means, is within 10% of theirs (measured -5.5% on
-// one and on two threads; -8.1% with Eq. 6's Laplacian on 4.01 l0, the default until
-// 2026-12-20), and each sensor's mean within 30% (P1 +14.2%, P3 +0.1%, P4 -27.3% on one and on
-// two threads; with Eq. 6 on 4.01 l0 +7.7%, -4.9%, -23.3%; P4, ten particles up the wall, is
-// the sensor the resolution limits: -16.9% at H / 80, docs/validation.md). A regression ceiling:
-// P1's step-to-step noise there stays below 0.05 (0.017 measured). docs/validation.md has the finer
-// runs.
+// impact at P1 (T = 2.43; measured +0.07 here on one and on two threads, 2026-12-22; +0.11 with
+// particle shifting, the default until then); while the water piles up against the wall (3.5 <=
+// T < 5.5) the load on the wall's lowest 80 mm, the trapezoidal integral of the three sensors'
+// means, is within 10% of theirs (measured -7.4% on one and on two threads; -6.3% with shifting;
+// -8.1% with Eq. 6's Laplacian on 4.01 l0, the default until 2026-12-20), and each sensor's mean
+// within 30% (P1 +10.3%, P3 -2.4%, P4 -27.0% on one and on two threads; with shifting +12.7%,
+// +0.0%, -28.7%; P4, ten particles up the wall, is the sensor the resolution limits:
+// docs/validation.md has the finer runs). A regression ceiling: P1's step-to-step noise there
+// stays below 0.05 (0.016 measured; 0.018 with shifting).
 TEST(DamBreak, WallPressureFollowsLobovsky) {
   const char* sensors[] = {"P1", "P3", "P4"};
   const std::string file = mpsfem::testing::case_path("dam_break_lobovsky_coarse");

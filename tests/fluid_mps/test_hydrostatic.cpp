@@ -41,13 +41,14 @@ TEST(Hydrostatic, PressureIsRhoGhAndTheSurfaceStaysFlat) {
   mps::Solver solver(cfg, mps::build_scene(cfg, file));
   const double l0 = cfg.fluid().l0();
   const ProbeRecord record = run_and_probe(cfg, solver);
-  // Against theory, rho g h, within 5% (measured 2026-12-20 with the higher-order Laplacian on
-  // 2.1 l0: +1.35% on one and on two threads with the PPE's rows in cell order, +1.19% before;
-  // +0.38% with Eq. 6 on 4.01 l0, the default until then).
+  // Against theory, rho g h, within 5% (measured 2026-12-22: +1.16% on one and on two threads;
+  // +1.17% with particle shifting, the default until then; +0.38% with Eq. 6 on 4.01 l0, the
+  // default until 2026-12-20).
   RecordProperty("pressure_error", std::to_string(record.error));
   EXPECT_NEAR(record.error, 0.0, 0.05);
   // Steady from step to step: half the change between successive steps, RMS, stays under 2% of
-  // rho g h (0.22% measured on two threads, 0.24% with Eq. 6 on 4.01 l0; with Eq. 6, Eq. 4's
+  // rho g h (0.21% measured on one and on two threads, 0.22% with particle shifting, 0.24% with
+  // Eq. 6 on 4.01 l0; with Eq. 6, Eq. 4's
   // gradient and divergence_relaxation = 0.5 0.50%, and with the paper's unrelaxed source,
   // divergence_relaxation = 1, the probe flipped by 3.7% every step and the bottom particles by
   // 20%).
@@ -74,8 +75,8 @@ TEST(Hydrostatic, PressureIsRhoGhAndTheSurfaceStaysFlat) {
     above = mean;
   }
   // Flat surface: the second-highest particle of each column (one stray spray particle aside)
-  // lies within l0 of every other column's (0.44 l0 measured on two threads, 0.42 with Eq. 6 on
-  // 4.01 l0).
+  // lies within l0 of every other column's (0.40 l0 measured on one and on two threads, 0.62 with
+  // particle shifting, 0.42 with Eq. 6 on 4.01 l0).
   std::vector<double> tops;
   for (auto& [c, ys] : columns) {
     std::sort(ys.begin(), ys.end());
@@ -100,10 +101,10 @@ ProbeRecord still_tank_with(const std::function<void(config::Fluid&)>& option) {
 // Khayyer & Gotoh 2010's higher-order Laplacian on the gradient's support (re = 2.1 l0, the
 // default since 2026-12-20, set here all the same) needs no relaxation of the source in still
 // water: the paper's source (divergence_relaxation 1), where
-// Eq. 6 on its 4.01 l0 flips by 4.9% (with Eq. 4's gradient). Against rho g h within 2% (+1.05%
-// measured on one and on two threads, +1.04% shifted by the fastest speed, +1.12% without
-// particle shifting; -0.14% with Eq. 4's gradient); the flip below 1% (0.47% on one and two
-// threads, 0.50% by the fastest speed, 0.40% without shifting; 0.26% with Eq. 4's).
+// Eq. 6 on its 4.01 l0 flips by 4.9% (with Eq. 4's gradient). Against rho g h within 2% (+1.08%
+// measured on one and on two threads, 2026-12-22; +1.18% with particle shifting, the default
+// until then; -0.14% with Eq. 4's gradient); the flip below 1% (0.41% on one and two threads,
+// 0.49% with shifting; 0.26% with Eq. 4's).
 TEST(Hydrostatic, HigherOrderLaplacianOnTheGradientSupportHoldsStillWaterUnrelaxed) {
   const ProbeRecord record = still_tank_with([](config::Fluid& f) {
     f.set_laplacian_form(config::Fluid::HIGHER_ORDER);
@@ -117,9 +118,10 @@ TEST(Hydrostatic, HigherOrderLaplacianOnTheGradientSupportHoldsStillWaterUnrelax
 }
 
 // Khayyer & Gotoh's corrective matrix on the default gradient keeps still water at rho g h: within
-// 3% (-0.77% measured on two threads, -1.27% with Eq. 6 on 4.01 l0, the default until
-// 2026-12-20; +1.19% uncorrected), its flip below 0.5% of rho g h, issue 16's bound (0.15%; 0.33%
-// with Eq. 6; 0.22% uncorrected).
+// 3% (-0.83% measured on one and on two threads, 2026-12-22; -0.64% with particle shifting, the
+// default until then; -1.27% with Eq. 6 on 4.01 l0, the default until 2026-12-20; +1.16%
+// uncorrected), its flip below 0.5% of rho g h, issue 16's bound (0.12%; 0.15% with shifting;
+// 0.33% with Eq. 6; 0.21% uncorrected).
 TEST(Hydrostatic, CorrectedGradientHoldsStillWater) {
   const ProbeRecord record =
       still_tank_with([](config::Fluid& f) { f.set_gradient_correction(true); });
@@ -128,9 +130,10 @@ TEST(Hydrostatic, CorrectedGradientHoldsStillWater) {
 }
 
 // Khayyer & Gotoh 2011's error-compensating source (fluid.error_compensating_source) in place
-// of Eq. 8's relaxed weights holds still water unrelaxed: against rho g h within 1% (-0.18%
-// measured on one and on two threads), the flip below 1% (0.63% on one thread, 0.53% on two:
-// above issue 16's 0.5%, which the defaults meet with 0.21%). Next to a moving body its
+// of Eq. 8's relaxed weights holds still water unrelaxed: against rho g h within 1% (-0.02%
+// measured on one and on two threads, 2026-12-22; -0.17% with particle shifting, the default
+// until then), the flip below 1% (0.46%; 0.50% with shifting: at issue 16's 0.5%, which the
+// defaults meet with 0.21%). Next to a moving body its
 // unrelaxed divergence term flips the load by half its mean (docs/validation.md, "The
 // error-compensating source"): an option, not the default.
 TEST(Hydrostatic, ErrorCompensatingSourceHoldsStillWater) {

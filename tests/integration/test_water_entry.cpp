@@ -145,7 +145,8 @@ double windowed_slam_peak(const Columns& s, double l0) {
 
 // Pressure noise: past the slam (0.2 < s/D < 0.7) the fluid's own force on the body (before the
 // coupler's relaxation) changes from step to step by less than a quarter of its mean, and no
-// step is unloaded (8 mm: 8.2% and none measured, on one and on two threads; 9.3% with Eq. 6's
+// step is unloaded (8 mm: 8.1% and none measured, on one and on two threads, 2026-12-22; 8.2%
+// with particle shifting, the default until then; 9.3% with Eq. 6's
 // Laplacian on 4.01 l0, the default until 2026-12-20, 13.2% with that and Eq. 8's weights per
 // step instead of per unit time, and with
 // divergence_relaxation = 0.5 48% of the mean, the over-corrected projection flipping the
@@ -271,8 +272,9 @@ double largest_flattening(const Columns& s) {
 // Table 3's shell at E = 1 GPa of frames and of plane elements (one layer of incompatible-mode
 // quads: no beam assumption): it compresses vertically and widens horizontally, subcycling below
 // its own limit (Eqs. 21-22), and the two element families agree on the flattening, the largest
-// radial displacement and the depth within 3% (measured: 11.28 / 11.31 mm, 6.37 / 6.36 mm,
-// 106.6 / 107.4 mm, within 0.8%, on two threads; with Eq. 6's Laplacian on 4.01 l0, the default
+// radial displacement and the depth within 3% (measured: 11.28 / 11.30 mm, 6.37 / 6.37 mm,
+// 106.8 / 106.8 mm, within 0.3%, on one and on two threads, 2026-12-22; with particle shifting,
+// the default until then, 106.6 / 107.4 mm; with Eq. 6's Laplacian on 4.01 l0, the default
 // until 2026-12-20, 11.63 / 11.64, 6.82 / 6.82 and 98.4 / 98.6 mm; docs/validation.md).
 TEST(WaterEntryElastic, ShellOfFramesDeformsLikeTheShellOfPlaneElements) {
   const Result frames = run("water_entry_elastic_e1_frame_coarse", "structure_fem");
@@ -332,8 +334,8 @@ TEST(WaterEntryElastic, LargestRadialDisplacementFallsLikeTheInverseSquareRootOf
 }
 
 // The rigid limit: a steel shell (E = 200 GPa) of the rigid cylinder's mass, through
-// structure_fem, penetrates like structure_rigid's cylinder to 2% from 20 ms on (at most 0.76%
-// measured on two threads, 0.50% with Eq. 6's Laplacian on 4.01 l0, the default until
+// structure_fem, penetrates like structure_rigid's cylinder to 2% from 20 ms on (at most 0.77%
+// measured on one and on two threads, 0.50% with Eq. 6's Laplacian on 4.01 l0, the default until
 // 2026-12-20), and stays round (0.09 mm, against 11 mm at E = 1 GPa).
 TEST(WaterEntryElastic, SteelShellEntersLikeTheRigidCylinder) {
   const Result shell = run("water_entry_elastic_e200_frame_coarse", "structure_fem");
@@ -359,11 +361,13 @@ TEST(WaterEntryElastic, SteelShellEntersLikeTheRigidCylinder) {
 
 // The soft shell (E = 0.1 GPa) is the strongly coupled one of the series: the water it pushes
 // aside outweighs it, and the paper's staggered step lets its load swing from step to step past
-// the slam (mean change 0.33 of the mean load, measured; 0.27 with Eq. 6's Laplacian on 4.01 l0,
-// the default until 2026-12-20). The implicit scheme (IQN-ILS with the defaults) iterates each
-// step to a consistent interface: the change falls to 0.15, at 3.58 iterations a step (none at
-// the 30-iteration limit), and the entry itself is the same (depth 94.0 against 92.9 mm, largest
-// radial displacement 25.2 against 25.2 mm; measured on two threads; with Eq. 6 0.17, 3.95
+// the slam (mean change 0.34 of the mean load, measured 2026-12-22; 0.33 with particle shifting,
+// the default until then; 0.27 with Eq. 6's Laplacian on 4.01 l0, the default until 2026-12-20).
+// The implicit scheme (IQN-ILS with the defaults) iterates each step to a consistent interface:
+// the change falls to 0.15, at 3.60 iterations a step (none at the 30-iteration limit), and the
+// entry itself is the same (depth 94.1 against 92.9 mm, largest radial displacement 25.2 against
+// 25.2 mm; measured on one and on two threads; with shifting 3.58 iterations, 94.0 mm; with
+// Eq. 6 0.17, 3.95
 // iterations, 93.1 against 91.4 mm). Regression ceilings: the implicit change below 0.2 and
 // below 0.7 of the explicit one (measured 0.45; 0.62 with Eq. 6), at most 5 iterations a step on
 // average and 3 steps at the limit; depth within 5% and radial displacement within 10% of the
