@@ -1,4 +1,5 @@
 """Figures and a Markdown summary of finished runs (see scripts/report)."""
+import bisect
 import csv
 import math
 import os
@@ -63,26 +64,42 @@ def campbell_weynberg(s_over_d):
 
 
 def windowed(s, values, window):
-    """The impulse of `values` (one per coupling step, each held over the step that ends at its t)
-    over consecutive windows of the given length, divided by the window: a time average that keeps
-    the impulse, with the penetration at each window's end."""
+    """The moving average of `values` (one per coupling step, each held over the step that ends
+    at its t) over the given window: the impulse over [t - window, t] divided by the window, a
+    time average that keeps the impulse, with the penetration at t (that of the step holding t).
+    It is piecewise linear in t, so it is taken at its corners, the step ends and the step ends
+    plus the window: its largest value is the largest mean over any window of that length,
+    whatever the phase of the window against the contacts (a tiling from the run's start, the
+    definition until 2026-12-22, moved it by up to 6% at 2 mm: docs/validation.md)."""
+    t = s["t"]
     if window <= 0.0:
         return {"cs": list(values), "penetration": list(s["penetration"])}
-    out = {"cs": [], "penetration": []}
-    impulse, start, previous = 0.0, s["t"][0], s["t"][0]
-    for t, v, p in zip(s["t"][1:], values[1:], s["penetration"][1:]):
-        impulse += v * (t - previous)
-        previous = t
-        if t - start >= window * (1 - 1e-9):
-            out["cs"].append(impulse / (t - start))
-            out["penetration"].append(p)
-            impulse, start = 0.0, t
-    return out
+    impulse = [0.0]
+    for k in range(1, len(t)):
+        impulse.append(impulse[-1] + values[k] * (t[k] - t[k - 1]))
+
+    def step_of(x):  # index of the step that holds x: the first step end at or after it
+        return min(bisect.bisect_left(t, x), len(t) - 1)
+
+    def impulse_to(x):
+        k = step_of(x)
+        return impulse[k - 1] + values[k] * (x - t[k - 1]) if k > 0 else 0.0
+
+    ends = sorted({x for x in t if x - window >= t[0] - 1e-12}
+                  | {x + window for x in t if x + window <= t[-1]})
+    return {"cs": [(impulse_to(x) - impulse_to(x - window)) / window for x in ends],
+            "penetration": [s["penetration"][step_of(x)] for x in ends]}
 
 
 def impact_speed(s):
-    """The body's speed when its lowest point reaches the still water (V0 for the runs that
-    start at impact; the end of the fall for those that simulate it)."""
+    """V0: the initial speed, with which the runs that start at impact (one l0 above the water)
+    normalize Cs; for a run released from rest, its speed when its lowest point reaches the still
+    water. (Until 2026-12-22 the speed at that point for every run: the surface's particles slow
+    the half-buoyant body before it, to 2.645 m/s at 8 mm, so its window was 12% long and its Cs
+    with V(t) 20% low.)"""
+    v0 = abs(s["vy"][0])
+    if v0 > 1e-9:
+        return v0
     return abs(next((v for v, p in zip(s["vy"], s["penetration"]) if p >= 0.0), s["vy"][0]))
 
 
@@ -631,8 +648,7 @@ def main(argv):
         lines += ["## Penetration depth", "", "![penetration](penetration.png)", ""]
 
         fig, ax = plt.subplots(figsize=(6, 4))
-        # Faint: each coupling step; solid: the impulse over windows of l0 / V0, divided by the
-        # window.
+        # Faint: each coupling step; solid: the moving average over l0 / V0.
         for n, s in entry.items():
             window = contact_window(data[n], s)
             cs = cs_current_speed(s)
@@ -648,8 +664,8 @@ def main(argv):
         ax.set_ylim(0, 10)
         finish(fig, ax, os.path.join(to, "force_coefficient.png"), "s / D", "Cs = F / (0.5 rho V(t)^2 D)")
         lines += ["## Slamming force coefficient", "", "![force coefficient](force_coefficient.png)", "",
-                  "Peaks with V0 (the paper's Cd); 'windowed': the impulse over windows of l0 / V0 divided by the",
-                  "window; the columns at s/D with the body's current speed V(t).", "",
+                  "Peaks with V0 (the paper's Cd); 'windowed': the largest mean over any window of l0 / V0 (the",
+                  "moving average's peak); the columns at s/D with the body's current speed V(t).", "",
                   "| run | peak Cs, one step | slam peak Cs, windowed (s/D <= 0.25) | s/D there | windowed Cs with V(t) at s/D = 0.1, 0.2, 0.3 (Campbell & Weynberg 1.83, 1.18, 0.93) | final penetration (m) |",
                   "|---|---|---|---|---|---|"]
         for n, s in entry.items():

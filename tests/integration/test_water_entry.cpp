@@ -124,22 +124,32 @@ void expect_forces_balance(const Columns& c, int at_least) {
   EXPECT_LT(worst, 0.01);
 }
 
-// The slam coefficient Cs averaged over windows of l0 / V0 (the time the body takes to travel one
-// particle spacing; the average keeps the impulse), as scripts/report computes it: its largest
-// value up to s/D = 0.25.
+// The slam coefficient Cs averaged over l0 / V0 (the time the body takes to travel one particle
+// spacing; the average keeps the impulse), as scripts/report computes it: the largest mean over
+// any window of that length ending up to s/D = 0.25. The moving average is piecewise linear in
+// the window's end, so its corners, the step ends and the step ends plus the window, hold it.
 double windowed_slam_peak(const Columns& s, double l0) {
   const auto& t = s.at("t");
   const auto& cd = s.at("cd");
   const auto& pen = s.at("penetration");
   const double window = l0 / kV0;
-  double impulse = 0.0, start = t[0], peak = 0.0;
-  for (std::size_t i = 1; i < t.size(); ++i) {
-    impulse += cd[i] * (t[i] - t[i - 1]);
-    if (t[i] - start < window * (1 - 1e-9)) continue;
-    if (pen[i] <= 0.25 * 2 * kR) peak = std::max(peak, impulse / (t[i] - start));
-    impulse = 0.0;
-    start = t[i];
-  }
+  std::vector<double> impulse(t.size(), 0.0);  // of cd to t[k], cd[k] held over (t[k-1], t[k]]
+  for (std::size_t k = 1; k < t.size(); ++k)
+    impulse[k] = impulse[k - 1] + cd[k] * (t[k] - t[k - 1]);
+  auto step_of = [&](double x) {  // the step that holds x
+    return std::min<std::size_t>(std::lower_bound(t.begin(), t.end(), x) - t.begin(), t.size() - 1);
+  };
+  auto impulse_to = [&](double x) {
+    const std::size_t k = step_of(x);
+    return k > 0 ? impulse[k - 1] + cd[k] * (x - t[k - 1]) : 0.0;
+  };
+  double peak = 0.0;
+  for (double end : t)
+    for (double x : {end, end + window}) {
+      if (x - window < t.front() - 1e-12 || x > t.back() || pen[step_of(x)] > 0.25 * 2 * kR)
+        continue;
+      peak = std::max(peak, (impulse_to(x) - impulse_to(x - window)) / window);
+    }
   return peak;
 }
 
@@ -184,9 +194,9 @@ TEST(WaterEntryRigid, HalfBuoyantCylinderSlowsAsMomentumTheoryBrackets) {
   EXPECT_GE(std::count_if(cd.begin(), cd.end(), [&](double c) { return c > 0.5 * peak; }), 3);
   // The windowed slam peak (docs/validation.md) lies below Wagner's 2 pi, the upper bound of any
   // average of the slam, and above half von Karman's pi: at 8 mm the window (2.7 ms) outlasts
-  // the slam's rise and starts one l0 before contact, which averages the peak down (1.86 on one
-  // and on two threads, measured, 2.05 with Eq. 6 on 4.01 l0; at 2 mm 3.17, between pi and
-  // 2 pi).
+  // the slam's rise, which averages the peak down (2.08 on one and on two threads, measured
+  // 2026-12-22; 1.86 over windows tiled from the run's start, the definition until then; at 2 mm
+  // docs/validation.md has it between pi and 2 pi).
   RecordProperty("depth_mm", std::to_string(1e3 * r.structure.at("penetration").back()));
   const double windowed = windowed_slam_peak(r.structure, 0.008);
   RecordProperty("windowed_slam_peak", std::to_string(windowed));
@@ -202,10 +212,10 @@ TEST(WaterEntryRigid, NeutralBuoyantCylinderPenetratesDeeper) {
 }
 
 // At constant speed the water's momentum is the added mass's, m_a(s) V: the impulse of the load
-// up to s/D = 0.1 lies between von Karman's and 1.25 times Wagner's (measured: 0.58 Wagner on one
-// and on two threads, von Karman's being 0.5; 0.71 with Eq. 6's Laplacian on 4.01 l0, the default
-// until 2026-12-20, 0.99 with that and divergence_relaxation = 0.5; the paper's unrelaxed source
-// gives 1.27 and fails). Past the
+// up to s/D = 0.1 lies between von Karman's and 1.25 times Wagner's (measured: 0.56 Wagner on one
+// and on two threads at the case's 2e-4 s, 0.58 at 4e-4 s, von Karman's being 0.5; 0.71 with
+// Eq. 6's Laplacian on 4.01 l0, the default until 2026-12-20, 0.99 with that and
+// divergence_relaxation = 0.5; the paper's unrelaxed source gives 1.27 and fails). Past the
 // slam the drag never vanishes: every step carries a load (the unrelaxed source leaves 6 of them
 // without).
 TEST(WaterEntryRigid, ForcedEntryImpulseIsTheAddedMassMomentum) {
@@ -238,8 +248,8 @@ TEST(WaterEntryRigid, ForcedEntryImpulseIsTheAddedMassMomentum) {
 // a start, the body entered the water one step early (measured before the fix: the load of each
 // step was the explicit run's of the next, 0.71 against 0.18 of rho V0^2 R at the first).
 // Through the slam (four windows of l0 / V0).
-const std::string kCoupling = "coupling { max_dt: 0.0004 }",
-                  kImplicit = "coupling { max_dt: 0.0004 scheme: IMPLICIT }";
+const std::string kCoupling = "coupling { max_dt: 0.0002 }",
+                  kImplicit = "coupling { max_dt: 0.0002 scheme: IMPLICIT }";
 
 TEST(WaterEntryRigid, ForcedEntryLoadIsTheSameWithTheImplicitScheme) {
   const std::string name = "water_entry_rigid_constant_velocity_coarse";
