@@ -13,16 +13,36 @@ namespace {
 
 using namespace mpsfem;
 
-// The bottom probe over the second half second of a run of cfg: its mean over rho g h - 1, and
-// its flip (half the change between successive steps, RMS) over rho g h.
+// How far the water's top strays from flat, in l0: over columns 4 l0 wide, the spread of each
+// column's second-highest fluid particle (one stray particle aside).
+double surface_range(const mps::Solver& s, double l0) {
+  const mps::Particles& ps = s.particles();
+  std::map<int, std::pair<double, double>> top;  // the highest two of each column
+  for (std::size_t i = ps.first_fluid; i < ps.size(); ++i) {
+    auto [it, fresh] = top.try_emplace(static_cast<int>(ps.r[0][i] / (4 * l0)), -1e300, -1e300);
+    auto& [first, second] = it->second;
+    const double y = ps.r[1][i];
+    if (y > first)
+      second = first, first = y;
+    else if (y > second)
+      second = y;
+  }
+  double lo = 1e300, hi = -1e300;
+  for (const auto& [c, t] : top) lo = std::min(lo, t.second), hi = std::max(hi, t.second);
+  return (hi - lo) / l0;
+}
+
+// Over the second half second of a run of cfg: the bottom probe's mean over rho g h - 1 and its
+// flip (half the change between successive steps, RMS) over rho g h; the surface's range, its
+// mean over the steps and its largest.
 struct ProbeRecord {
-  double error, flip;
+  double error, flip, surface_mean, surface_max;
 };
 ProbeRecord run_and_probe(const config::Case& cfg, mps::Solver& solver) {
   const auto& probe = cfg.fluid().probes(0).point();
   const double expected =
       cfg.fluid().density() * 9.81 * (cfg.fluid().water(0).upper().y() - probe.y());
-  double p_sum = 0.0, flip_sum = 0.0, last = 0.0;
+  double p_sum = 0.0, flip_sum = 0.0, last = 0.0, range_sum = 0.0, range_max = 0.0;
   int p_count = 0;
   mpsfem::testing::run_fluid(cfg, solver, [&](const mps::Solver& s) {
     if (s.time() < 0.5) return;
@@ -30,9 +50,13 @@ ProbeRecord run_and_probe(const config::Case& cfg, mps::Solver& solver) {
     if (p_count > 0) flip_sum += 0.25 * (p - last) * (p - last);
     last = p;
     p_sum += p;
+    const double range = surface_range(s, cfg.fluid().l0());
+    range_sum += range;
+    range_max = std::max(range_max, range);
     ++p_count;
   });
-  return {p_sum / p_count / expected - 1.0, std::sqrt(flip_sum / (p_count - 1)) / expected};
+  return {p_sum / p_count / expected - 1.0, std::sqrt(flip_sum / (p_count - 1)) / expected,
+          range_sum / p_count, range_max};
 }
 
 TEST(Hydrostatic, PressureIsRhoGhAndTheSurfaceStaysFlat) {
@@ -42,13 +66,13 @@ TEST(Hydrostatic, PressureIsRhoGhAndTheSurfaceStaysFlat) {
   const double l0 = cfg.fluid().l0();
   const ProbeRecord record = run_and_probe(cfg, solver);
   // Against theory, rho g h, within 5% (measured 2026-12-22: +1.16% on one and on two threads;
-  // +1.17% with particle shifting, the default until then; +0.38% with Eq. 6 on 4.01 l0, the
-  // default until 2026-12-20).
+  // +1.17% with the defaults until then, particle shifting among them; +0.38% with Eq. 6 on 4.01
+  // l0, the default until 2026-12-20).
   RecordProperty("pressure_error", std::to_string(record.error));
   EXPECT_NEAR(record.error, 0.0, 0.05);
   // Steady from step to step: half the change between successive steps, RMS, stays under 2% of
-  // rho g h (0.21% measured on one and on two threads, 0.22% with particle shifting, 0.24% with
-  // Eq. 6 on 4.01 l0; with Eq. 6, Eq. 4's
+  // rho g h (0.19% measured on one and on two threads, 0.22% until 2026-12-22, 0.24% with Eq. 6
+  // on 4.01 l0; with Eq. 6, Eq. 4's
   // gradient and divergence_relaxation = 0.5 0.50%, and with the paper's unrelaxed source,
   // divergence_relaxation = 1, the probe flipped by 3.7% every step and the bottom particles by
   // 20%).
@@ -59,14 +83,12 @@ TEST(Hydrostatic, PressureIsRhoGhAndTheSurfaceStaysFlat) {
   // upward; and no fluid particle has left the tank.
   const mps::Particles& ps = solver.particles();
   std::map<int, std::pair<double, int>> layers;
-  std::map<int, std::vector<double>> columns;  // top of the water per 4 l0 wide column
   for (std::size_t i = ps.first_fluid; i < ps.size(); ++i) {
     const double x = ps.r[0][i], y = ps.r[1][i];
     EXPECT_TRUE(x > 0.0 && x < 0.4 && y > 0.0) << "particle " << i << " at " << x << ", " << y;
     auto& layer = layers[static_cast<int>(y / (5 * l0))];
     layer.first += ps.p[i];
     ++layer.second;
-    columns[static_cast<int>(x / (4 * l0))].push_back(y);
   }
   double above = -1.0;
   for (auto it = layers.rbegin(); it != layers.rend(); ++it) {
@@ -74,17 +96,16 @@ TEST(Hydrostatic, PressureIsRhoGhAndTheSurfaceStaysFlat) {
     EXPECT_GT(mean, above) << "layer " << it->first;
     above = mean;
   }
-  // Flat surface: the second-highest particle of each column (one stray spray particle aside)
-  // lies within l0 of every other column's (0.40 l0 measured on one and on two threads, 0.62 with
-  // particle shifting, 0.42 with Eq. 6 on 4.01 l0).
-  std::vector<double> tops;
-  for (auto& [c, ys] : columns) {
-    std::sort(ys.begin(), ys.end());
-    tops.push_back(ys[ys.size() - 2]);
-  }
-  const auto [lo, hi] = std::minmax_element(tops.begin(), tops.end());
-  RecordProperty("surface_range_l0", std::to_string((*hi - *lo) / l0));
-  EXPECT_LT(*hi - *lo, l0);
+  // Flat surface: the second-highest particle of each column lies within l0 of every other
+  // column's on average over the second half second, and within 2 l0 at every step of it: the
+  // surface particles wobble by about a spacing, and no water piles up. Regression ceilings
+  // (measured 2026-12-22 on one and on two threads: mean 0.61 l0, largest 0.97 l0; 0.59 and
+  // 1.00 with particle shifting, so the range at the run's end, asserted within l0 until then,
+  // reads anything from 0.3 to 0.95 l0 as the end moves).
+  RecordProperty("surface_range_mean_l0", std::to_string(record.surface_mean));
+  RecordProperty("surface_range_max_l0", std::to_string(record.surface_max));
+  EXPECT_LT(record.surface_mean, 1.0);
+  EXPECT_LT(record.surface_max, 2.0);
 }
 
 // The still tank with an option of the pressure set, probed as above; both figures recorded.
@@ -101,10 +122,10 @@ ProbeRecord still_tank_with(const std::function<void(config::Fluid&)>& option) {
 // Khayyer & Gotoh 2010's higher-order Laplacian on the gradient's support (re = 2.1 l0, the
 // default since 2026-12-20, set here all the same) needs no relaxation of the source in still
 // water: the paper's source (divergence_relaxation 1), where
-// Eq. 6 on its 4.01 l0 flips by 4.9% (with Eq. 4's gradient). Against rho g h within 2% (+1.08%
-// measured on one and on two threads, 2026-12-22; +1.18% with particle shifting, the default
-// until then; -0.14% with Eq. 4's gradient); the flip below 1% (0.41% on one and two threads,
-// 0.49% with shifting; 0.26% with Eq. 4's).
+// Eq. 6 on its 4.01 l0 flips by 4.9% (with Eq. 4's gradient). Against rho g h within 2% (+1.24%
+// measured on one and on two threads, 2026-12-22; +1.18% with the defaults until then, particle
+// shifting among them; -0.14% with Eq. 4's gradient); the flip below 1% (0.35% on one and two
+// threads, 0.49% until then; 0.26% with Eq. 4's).
 TEST(Hydrostatic, HigherOrderLaplacianOnTheGradientSupportHoldsStillWaterUnrelaxed) {
   const ProbeRecord record = still_tank_with([](config::Fluid& f) {
     f.set_laplacian_form(config::Fluid::HIGHER_ORDER);
@@ -118,10 +139,10 @@ TEST(Hydrostatic, HigherOrderLaplacianOnTheGradientSupportHoldsStillWaterUnrelax
 }
 
 // Khayyer & Gotoh's corrective matrix on the default gradient keeps still water at rho g h: within
-// 3% (-0.83% measured on one and on two threads, 2026-12-22; -0.64% with particle shifting, the
-// default until then; -1.27% with Eq. 6 on 4.01 l0, the default until 2026-12-20; +1.16%
-// uncorrected), its flip below 0.5% of rho g h, issue 16's bound (0.12%; 0.15% with shifting;
-// 0.33% with Eq. 6; 0.21% uncorrected).
+// 3% (-0.68% measured on one and on two threads, 2026-12-22; -0.64% with the defaults until
+// then, particle shifting among them; -1.27% with Eq. 6 on 4.01 l0, the default until
+// 2026-12-20; +1.16% uncorrected), its flip below 0.5% of rho g h, issue 16's bound (0.15%; 0.15%
+// until 2026-12-22; 0.33% with Eq. 6; 0.19% uncorrected).
 TEST(Hydrostatic, CorrectedGradientHoldsStillWater) {
   const ProbeRecord record =
       still_tank_with([](config::Fluid& f) { f.set_gradient_correction(true); });
@@ -130,10 +151,10 @@ TEST(Hydrostatic, CorrectedGradientHoldsStillWater) {
 }
 
 // Khayyer & Gotoh 2011's error-compensating source (fluid.error_compensating_source) in place
-// of Eq. 8's relaxed weights holds still water unrelaxed: against rho g h within 1% (-0.02%
-// measured on one and on two threads, 2026-12-22; -0.17% with particle shifting, the default
-// until then), the flip below 1% (0.46%; 0.50% with shifting: at issue 16's 0.5%, which the
-// defaults meet with 0.21%). Next to a moving body its
+// of Eq. 8's relaxed weights holds still water unrelaxed: against rho g h within 1% (-0.13%
+// measured on one and on two threads, 2026-12-22; -0.17% with the defaults until then, particle
+// shifting among them), the flip below 1% (0.44%; 0.50% until then: at issue 16's 0.5%, which
+// the defaults meet with 0.19%). Next to a moving body its
 // unrelaxed divergence term flips the load by half its mean (docs/validation.md, "The
 // error-compensating source"): an option, not the default.
 TEST(Hydrostatic, ErrorCompensatingSourceHoldsStillWater) {

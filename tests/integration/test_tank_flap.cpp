@@ -60,9 +60,9 @@ TEST(TankFlap, SagsUnderWeightLessBuoyancyInTheHeavingFrame) {
   // Tip: -(rho_s - rho) t g' L^4 / (8 EI), its slope in g' times the first wet mode's dynamic
   // amplification 1 / (1 - (0.5 Hz / 3.3 Hz)^2) = 1.023. A structure that ignored the frame
   // would sag by its constant weight less a buoyancy growing with g': the slope's sign flips.
-  // Measured 2026-12-22: the mean +2.2% and the slope -2.8% on one and on two threads (+2.6% and
-  // -2.5% with particle shifting, the default until then; +4.1% and +0.9% with Eq. 6 on 4.01 l0,
-  // the default until 2026-12-20; asserted 8% and 10%).
+  // Measured 2026-12-22: the mean +3.1% and the slope -0.0% on one and on two threads (+2.6% and
+  // -2.5% with the defaults until then, particle shifting among them; +4.1% and +0.9% with Eq. 6
+  // on 4.01 l0, the default until 2026-12-20; asserted 8% and 10%).
   const double ei = kE * kT * kT * kT / 12.0;
   const double per_gravity = -(kRhoS - kRho) * kT * std::pow(kL, 4) / (8.0 * ei);
   const auto [tip, tip_slope] = against_gravity(s, "tip_dy");
@@ -72,9 +72,9 @@ TEST(TankFlap, SagsUnderWeightLessBuoyancyInTheHeavingFrame) {
   EXPECT_NEAR(tip_slope, 1.023 * per_gravity, 0.10 * std::fabs(per_gravity));
 
   // The water's upward force: Archimedes, rho g' t L (the free end's push is along the flap).
-  // Measured 2026-12-22: the mean -2.2%, the slope +5.4% on one and on two threads (-3.7% and
-  // -0.0% with particle shifting, the default until then; -5.1% and -6.8% with Eq. 6 on 4.01 l0,
-  // the default until 2026-12-20; asserted 10% and 15%). Before the
+  // Measured 2026-12-22: the mean -4.3%, the slope -5.1% on one and on two threads (-3.7% and
+  // -0.0% with the defaults until then, particle shifting among them; -5.1% and -6.8% with Eq. 6
+  // on 4.01 l0, the default until 2026-12-20; asserted 10% and 15%). Before the
   // wall pressure was carried out to the face (fluid_mps/solver.cpp) the flap, two particles thick,
   // was held up by half of it.
   const auto [lift, lift_slope] = against_gravity(s, "fy");
