@@ -181,6 +181,11 @@ int fluid_main(int argc, char** argv) {
     output.flush();
     throw;
   }
+  if (solver.wall_returns() > 0)
+    std::fprintf(stderr,
+                 "fluid_mps: %lu times a fluid particle crossed a tank wall (spray between two "
+                 "wall particles) and was put back\n",
+                 solver.wall_returns());
   std::fprintf(stderr, "fluid_mps: finished at t = %g s after %lu steps\n", solver.time(),
                solver.steps());
   return 0;

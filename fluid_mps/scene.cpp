@@ -17,11 +17,14 @@ using Point = std::array<double, kDim>;
 
 // Lattice points outside the tank's inner faces (sides and floor; the top is open), layer k
 // at (k + 1/2) l0 from the face: k = 0 wall, k = 1, 2 ghosts.
-void add_tank(const config::Rectangle& tank, double l0, Particles& ps) {
+void add_tank(const config::Rectangle& tank, double l0, Scene& scene) {
+  Particles& ps = scene.particles;
   const double x0 = tank.lower().x(), y0 = tank.lower().y();
   const double x1 = tank.upper().x(), y1 = tank.upper().y();
   const int nx = static_cast<int>(std::lround((x1 - x0) / l0));
   const int ny = static_cast<int>(std::lround((y1 - y0) / l0));
+  scene.tank_lower = {x0, y0};
+  scene.tank_upper = {x0 + nx * l0, y0 + ny * l0};
   for (int j = -kBoundaryLayers; j < ny; ++j)
     for (int i = -kBoundaryLayers; i < nx + kBoundaryLayers; ++i) {
       const int layer = std::max({-1 - i, i - nx, -1 - j});  // max-norm distance in layers
@@ -197,7 +200,7 @@ Scene build_scene(const config::Case& cfg, const std::string& case_file) {
   const double l0 = f.l0();
   Scene scene;
   Particles& ps = scene.particles;
-  add_tank(f.tank(), l0, ps);
+  add_tank(f.tank(), l0, scene);
   scene.first_closed = ps.size();
   for (const config::Rectangle& block : f.obstacles()) add_obstacle(block, l0, ps);
   ps.first_body = ps.size();

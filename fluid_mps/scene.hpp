@@ -12,6 +12,9 @@ namespace mpsfem::mps {
 struct Scene {
   Particles particles;
   std::array<double, kDim> lower{}, upper{};  // extent of every particle, for the cell grid
+  // The tank's inner faces where its wall layer lies: the lower corner, and the upper one
+  // rounded to whole l0 from it (its wall layer sits l0 / 2 outside them; the top is open).
+  std::array<double, kDim> tank_lower{}, tank_upper{};
   // Particles [first_closed, first_fluid) belong to closed solids (obstacles and the body): a
   // fluid particle nearer to one of their ghosts than to their wall layer got inside.
   std::size_t first_closed = 0;

@@ -539,6 +539,7 @@ void Solver::repeat_step() {
   neighbors_built_ = start_.neighbors_built;
   time_ = start_.time;
   steps_ = start_.steps;
+  wall_returns_ = start_.wall_returns;
 }
 
 void Solver::drain() {
@@ -564,6 +565,7 @@ void Solver::step(double dt) {
   start_.particles = ps_;
   start_.time = time_;
   start_.steps = steps_;
+  start_.wall_returns = wall_returns_;
   if (repeatable_) {
     start_.neighbors = neighbors_;
     start_.neighbors_built = neighbors_built_;
@@ -591,6 +593,7 @@ void Solver::step(double dt) {
   ghost_pressure();
   correct(dt);
   shift(dt);
+  keep_in_tank();
   time_ += dt;
   ++steps_;
   check_health();
@@ -602,6 +605,37 @@ void Solver::step(double dt) {
   times_.solve = t5 - t4 - stats_.setup_seconds;
   times_.reorder = reordering;
   times_.rest = (t1 - t0) - reordering + (t6 - t5);
+}
+
+void Solver::keep_in_tank() {
+  // The tank's walls and floor are planes the water cannot cross. Spray flying at a wall can
+  // slip between two of its particles: they are l0 apart, so on the line between them it is
+  // l0 / 2 from both, just outside the collision's reach, and a lone spray particle carries no
+  // pressure to push it back. One that has passed the tank's face is mirrored back across it,
+  // its velocity through the face reversed and scaled by the restitution, as a collision would.
+  // Over the top of a side wall it is free to go (drain()).
+  const auto& lower = scene_.tank_lower;
+  const double upper_x = scene_.tank_upper[0], top = scene_.tank_upper[1];
+  const double e = cfg_.fluid().collision_restitution();
+  const std::size_t n = ps_.size();
+  unsigned long returned = 0;
+#pragma omp parallel for schedule(static) reduction(+ : returned)
+  for (std::size_t i = ps_.first_fluid; i < n; ++i) {
+    bool back = false;
+    for (int d = 0; d < 2; ++d)
+      if (ps_.r[d][i] < lower[d]) {
+        ps_.r[d][i] = 2.0 * lower[d] - ps_.r[d][i];
+        if (ps_.u[d][i] < 0.0) ps_.u[d][i] *= -e;
+        back = true;
+      }
+    if (ps_.r[0][i] > upper_x && ps_.r[1][i] < top) {
+      ps_.r[0][i] = 2.0 * upper_x - ps_.r[0][i];
+      if (ps_.u[0][i] > 0.0) ps_.u[0][i] *= -e;
+      back = true;
+    }
+    returned += back;
+  }
+  wall_returns_ += returned;
 }
 
 void Solver::shift(double dt) {

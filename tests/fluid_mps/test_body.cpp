@@ -102,3 +102,46 @@ TEST(PlateBody, GhostsFollowARigidTurnExactly) {
 }
 
 }  // namespace
+
+namespace {
+
+// Spray flying at the tank's left wall, aimed between two of its wall particles (l0 apart, so
+// a particle on the line between them is l0 / 2 from both, just out of the collision's reach):
+// the wall is impermeable all the same. Exact property: the particle never passes the wall's
+// face (the tank's edge, x = 0), and it comes back with a velocity pointing into the tank, at
+// most the restitution's share of its approach (0.2 of 8 m/s).
+TEST(TankWalls, SprayAimedBetweenTwoWallParticlesBouncesOff) {
+  const config::Case cfg = parse_case(R"(
+    name: "spray_at_a_wall" end_time: 0.01 gravity { y: 0 }
+    fluid {
+      density: 1000 kinematic_viscosity: 1e-6 l0: 0.01 max_velocity: 100
+      tank { lower { x: 0 y: 0 } upper { x: 0.3 y: 0.3 } }
+      water { lower { x: 0.1 y: 0.1 } upper { x: 0.11 y: 0.11 } }
+    })",
+                                      "spray_at_a_wall");
+  mps::Scene scene = mps::build_scene(cfg, "spray_at_a_wall");
+  mps::Particles& ps = scene.particles;
+  ASSERT_EQ(ps.size() - ps.first_fluid, 1u);
+  const std::size_t drop = ps.first_fluid;
+  // The midpoint between the left wall's particles at the drop's height.
+  double below = -1.0;
+  for (std::size_t i = 0; i < ps.first_fluid; ++i)
+    if (ps.kind[i] == mps::Kind::Wall && ps.r[0][i] < 0.0 && ps.r[1][i] < 0.15)
+      below = std::max(below, ps.r[1][i]);
+  ASSERT_GT(below, 0.0);
+  ps.r[0][drop] = 0.02;
+  ps.r[1][drop] = below + 0.5 * cfg.fluid().l0();
+  ps.u[0][drop] = -8.0;
+  mps::Solver s(cfg, std::move(scene));
+  double nearest = 1.0;
+  for (int k = 0; k < 100; ++k) {
+    s.step(2.5e-4);  // 0.2 l0 a step at 8 m/s
+    nearest = std::min(nearest, s.particles().r[0][s.particles().first_fluid]);
+  }
+  EXPECT_GE(nearest, 0.0);
+  const double u = s.particles().u[0][s.particles().first_fluid];
+  EXPECT_GT(u, 0.0);
+  EXPECT_LE(u, 0.2 * 8.0 + 1e-12);
+}
+
+}  // namespace

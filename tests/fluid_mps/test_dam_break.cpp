@@ -97,10 +97,8 @@ TEST(DamBreak, SurgeFrontKeepsMartinAndMoyceSpeedAfterTheirStart) {
 // the same check against the experiment, 2.03% measured after a shift of +0.189 on one and on
 // two threads (1.64% with Eq. 6 on 4.01 l0).
 TEST(DamBreak, SurgeFrontWithShiftingByTheFastestSpeedKeepsMartinAndMoyceSpeed) {
-  expect_martin_and_moyce_after_their_start(surge_front([](config::Fluid& f) {
-    f.set_particle_shifting(0.01);
-    f.set_shifting_speed(config::Fluid::FASTEST);
-  }));
+  expect_martin_and_moyce_after_their_start(
+      surge_front([](config::Fluid& f) { f.set_shifting_speed(config::Fluid::FASTEST); }));
 }
 
 // The late front speed against both of Martin & Moyce's columns over one window, that of the
