@@ -55,9 +55,9 @@ TEST(DamBreak, SurgeFrontFollowsTheExperiment) {
   ASSERT_GE(data.size(), 8u) << "reference data not found beside the repository";
   const double rms = relative_rms(surge_front(), data, 0.0);
   RecordProperty("relative_rms", std::to_string(rms));
-  // A regression ceiling, not a check against the experiment: 9.97% measured on one and on two
-  // threads (2026-12-22; 9.84% with the defaults until then, particle shifting among them; 9.13%
-  // with Eq. 6 on 4.01 l0, the default until 2026-12-20; 9.03% with that and Eq. 4's gradient).
+  // A regression ceiling, not a check against the experiment: 9.82% measured on one and on two
+  // threads (2026-12-22; 9.84% before that day's change of the steps; 9.13% with Eq. 6 on 4.01
+  // l0, the default until 2026-12-20; 9.03% with that and Eq. 4's gradient).
   // Koshizuka & Oka's front falls behind the run's more and more (0.03 of T at T = 0.8, 0.36 at T
   // = 2.7) where Martin & Moyce's keeps one lead (next test; docs/validation.md), so a raw RMS
   // mixes the experiments' start with their speed; 10% catches a solver that got worse.
@@ -66,11 +66,10 @@ TEST(DamBreak, SurgeFrontFollowsTheExperiment) {
 
 // Martin & Moyce's larger column (a = 2.25 in) runs at the run's speed once their later start
 // is taken out: the best shift of their time axis leaves an RMS under the 3% issue 16 asks,
-// a check against the experiment with 0.9 point of margin over the 2.06% measured on one and
-// on two threads (2026-12-22, best shift +0.191; 2.02-2.06% with the CFL number moved by up to
-// 1%; 2.04% at +0.190 with the defaults until then, particle shifting among them; at 4 and 2 mm
-// docs/validation.md; with Eq. 6 on 4.01 l0, the default until 2026-12-20, 1.66% at +0.186).
-// The shift is a
+// a check against the experiment with 0.9 point of margin over the 2.03% measured on one and
+// on two threads (2026-12-22, best shift +0.190; 2.00-2.07% with the CFL number moved by up to
+// 2%; 1.07-1.12% at 4 and 2 mm, docs/validation.md; with Eq. 6 on 4.01 l0, the default until
+// 2026-12-20, 1.66% at +0.186). The shift is a
 // start delay of the experiment, so it must be positive, and below 0.4 (20 ms at that scale).
 void expect_martin_and_moyce_after_their_start(
     const std::vector<std::pair<double, double>>& front) {
@@ -92,10 +91,10 @@ TEST(DamBreak, SurgeFrontKeepsMartinAndMoyceSpeedAfterTheirStart) {
   expect_martin_and_moyce_after_their_start(surge_front());
 }
 
-// The same with particle shifting (fluid.particle_shifting 0.01, on by default 2026-12-18 to
-// -22) by the fastest particle's speed (fluid.shifting_speed FASTEST, Xu et al. 2009's scale):
-// the same check against the experiment, 2.03% measured after a shift of +0.189 on one and on
-// two threads (1.64% with Eq. 6 on 4.01 l0).
+// The same with every particle shifted by the fastest particle's speed (fluid.shifting_speed
+// FASTEST, Xu et al. 2009's scale, the default until 2026-12-19): the same check against the
+// experiment, 2.04% measured after a shift of +0.190 on one and on two threads (1.64% with
+// Eq. 6 on 4.01 l0).
 TEST(DamBreak, SurgeFrontWithShiftingByTheFastestSpeedKeepsMartinAndMoyceSpeed) {
   expect_martin_and_moyce_after_their_start(
       surge_front([](config::Fluid& f) { f.set_shifting_speed(config::Fluid::FASTEST); }));
@@ -105,11 +104,12 @@ TEST(DamBreak, SurgeFrontWithShiftingByTheFastestSpeedKeepsMartinAndMoyceSpeed) 
 // larger column's points in 1.5 <= T <= 3.1 (T = 1.997-2.547; the smaller column read linearly
 // between its points there): 1.278 and 1.362, 6.6% apart, the experiment's own spread and more
 // than the 2% issue 16 asks of a single column. A check against the experiment with the
-// spread as its tolerance: the run's speed lies between the columns' (measured 1.350 on one and
-// on two threads, +2.2% of their mean, 2026-12-22; 1.329-1.350 with the CFL number moved by up
-// to 1%, the default at the top; FINE_SPEEDS at 4 and 2 mm. With the defaults until then,
-// particle shifting among them, 1.332, 1.354 and 1.391, the 2 mm one above the band;
-// docs/validation.md, "Particle shifting off as the default"). It checks the coarse case only.
+// spread as its tolerance: the run's speed lies between the columns' (measured 1.333 on one and
+// on two threads, +1.0% of their mean, 2026-12-22). Over a window this short the speed of one
+// run scatters: with the CFL number moved by up to 2% it is 1.321-1.333 here, and 1.295-1.367
+// and 1.321-1.372 at 4 and 2 mm (means +1.4% and +1.5%; without particle shifting 1.329-1.351,
+// 1.345-1.398 and 1.302-1.387; docs/validation.md, "The late front speed over seven runs"). It
+// checks the coarse case only.
 TEST(DamBreak, LateFrontSpeedLiesBetweenMartinAndMoyceColumns) {
   const auto small = mpsfem::testing::reference_points("dam_break_martin_moyce_1952.csv", "1.125");
   const auto large = mpsfem::testing::reference_points("dam_break_martin_moyce_1952.csv", "2.25");
@@ -131,16 +131,15 @@ TEST(DamBreak, LateFrontSpeedLiesBetweenMartinAndMoyceColumns) {
 // Lobovsky et al.'s dam break at H / 40: the pressure on the end wall at their sensors P1, P3 and
 // P4 (3, 30 and 80 mm above the floor) against their measurement, in T = t sqrt(g/H) and P = p /
 // (rho g H). Checks against the experiment: the front strikes the wall within 0.25 of T of their
-// impact at P1 (T = 2.43; measured +0.11 here on one and on two threads, 2026-12-22, as with the
-// defaults until then); while the water piles up against the wall (3.5 <= T < 5.5) the load on
-// the wall's lowest 80 mm, the trapezoidal integral of the three sensors' means, is within 10%
-// of theirs (measured -7.7% on one and on two threads; -6.3% with the defaults until then,
-// particle shifting among them; -8.1% with Eq. 6's Laplacian on 4.01 l0, the default until
-// 2026-12-20). P1's and P3's means lie within 30% of theirs (+11.9% and -1.9%; +12.7% and +0.0%
-// until then). P4, ten particles up the wall, is the sensor the resolution limits (nearer at
-// H / 80, docs/validation.md): within 35% (-29.5%; -28.1 to -29.8% with the CFL number moved by
-// up to 1%, which is the scatter of any change to the steps; -28.7% until then). A regression
-// ceiling: P1's step-to-step noise there stays below 0.05 (0.020 measured; 0.018 until then).
+// impact at P1 (T = 2.43; measured +0.11 here on one and on two threads, 2026-12-22); while the
+// water piles up against the wall (3.5 <= T < 5.5) the load on the wall's lowest 80 mm, the
+// trapezoidal integral of the three sensors' means, is within 10% of theirs (measured -5.2% on
+// one and on two threads; -8.1% with Eq. 6's Laplacian on 4.01 l0, the default until
+// 2026-12-20). P1's and P3's means lie within 30% of theirs (+13.9% and +1.5%). P4, ten
+// particles up the wall, is the sensor the resolution limits (nearer at H / 80,
+// docs/validation.md): within 35% (-28.5%; -26.8 to -30.4% with the CFL number moved by up to 1%,
+// the scatter of any change to the steps). A regression ceiling: P1's step-to-step noise there
+// stays below 0.05 (0.019 measured).
 TEST(DamBreak, WallPressureFollowsLobovsky) {
   const char* sensors[] = {"P1", "P3", "P4"};
   const std::string file = mpsfem::testing::case_path("dam_break_lobovsky_coarse");

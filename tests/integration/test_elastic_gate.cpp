@@ -30,12 +30,12 @@ double static_tip_deflection() {
 
 // Antoci et al. (2007), Fig. 8 (the measured horizontal displacement of the free end), as read in
 // docs/validation.md: the gate opens to about 4 cm around t = 0.12-0.15 s (read to about 0.5 cm
-// and 0.02 s). The coarse run peaks within 15% of 4 cm (3.61 cm measured on one and on two
-// threads, 2026-12-22, as with the defaults until then; 3.58 with Eq. 6's
+// and 0.02 s). The coarse run peaks within 15% of 4 cm (3.60 cm measured on one and on two
+// threads, 2026-12-22; 3.61 before that day's change of the steps; 3.58 with Eq. 6's
 // Laplacian on 4.01 l0, the default until 2026-12-20) and between 0.09 and 0.17 s: the
 // experiment's window widened by the reading's 0.02 s and by the 0.03 s that the particle
-// solutions published with it peak early, as ours does (0.105 s measured, 0.104 until
-// 2026-12-22, 0.105 with Eq. 6). By the
+// solutions published with it peak early, as ours does (0.104 s measured, 0.105 with Eq. 6). By
+// the
 // end of the run (0.18 s) the gate is closing again, by at least 10%.
 void expect_opens_as_in_the_experiment_and_recedes(const Columns& s) {
   const auto& t = s.at("t");

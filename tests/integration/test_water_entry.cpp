@@ -155,8 +155,8 @@ double windowed_slam_peak(const Columns& s, double l0) {
 
 // Pressure noise: past the slam (0.2 < s/D < 0.7) the fluid's own force on the body (before the
 // coupler's relaxation) changes from step to step by less than a quarter of its mean, and no
-// step is unloaded (8 mm: 8.2% and none measured, on one and on two threads, 2026-12-22, as
-// with the defaults until then; 9.3% with Eq. 6's
+// step is unloaded (8 mm: 8.3% and none measured, on one and on two threads, 2026-12-22; 8.2%
+// before that day's change of the steps; 9.3% with Eq. 6's
 // Laplacian on 4.01 l0, the default until 2026-12-20, 13.2% with that and Eq. 8's weights per
 // step instead of per unit time, and with
 // divergence_relaxation = 0.5 48% of the mean, the over-corrected projection flipping the
@@ -195,8 +195,8 @@ TEST(WaterEntryRigid, HalfBuoyantCylinderSlowsAsMomentumTheoryBrackets) {
   // The windowed slam peak (docs/validation.md) lies below Wagner's 2 pi, the upper bound of any
   // average of the slam, and above half von Karman's pi: at 8 mm the window (2.7 ms) outlasts
   // the slam's rise, which averages the peak down (2.08 on one and on two threads, measured
-  // 2026-12-22; 1.86 over windows tiled from the run's start, the definition until then, with
-  // the defaults until then; at 2 mm docs/validation.md has it between pi and 2 pi).
+  // 2026-12-22; 1.86 over windows tiled from the run's start, the definition until then; at 2 mm
+  // docs/validation.md has it between pi and 2 pi).
   RecordProperty("depth_mm", std::to_string(1e3 * r.structure.at("penetration").back()));
   const double windowed = windowed_slam_peak(r.structure, 0.008);
   RecordProperty("windowed_slam_peak", std::to_string(windowed));
@@ -284,10 +284,10 @@ double largest_flattening(const Columns& s) {
 // Table 3's shell at E = 1 GPa of frames and of plane elements (one layer of incompatible-mode
 // quads: no beam assumption): it compresses vertically and widens horizontally, subcycling below
 // its own limit (Eqs. 21-22), and the two element families agree on the flattening, the largest
-// radial displacement and the depth within 3% (measured: 11.28 / 11.30 mm, 6.37 / 6.37 mm,
-// 106.8 / 106.8 mm, within 0.3%, on one and on two threads, 2026-12-22; with the defaults until
-// then, particle shifting among them, 106.6 / 107.4 mm; with Eq. 6's Laplacian on 4.01 l0, the
-// default until 2026-12-20, 11.63 / 11.64, 6.82 / 6.82 and 98.4 / 98.6 mm; docs/validation.md).
+// radial displacement and the depth within 3% (measured: 11.28 / 11.31 mm, 6.37 / 6.36 mm,
+// 106.6 / 107.4 mm, within 0.8%, on one and on two threads; 106.8 / 106.8 mm without particle
+// shifting; with Eq. 6's Laplacian on 4.01 l0, the default until 2026-12-20, 11.63 / 11.64,
+// 6.82 / 6.82 and 98.4 / 98.6 mm; docs/validation.md).
 TEST(WaterEntryElastic, ShellOfFramesDeformsLikeTheShellOfPlaneElements) {
   const Result frames = run("water_entry_elastic_e1_frame_coarse", "structure_fem");
   const Result plane = run("water_entry_elastic_e1_plane_coarse", "structure_fem");
@@ -373,16 +373,15 @@ TEST(WaterEntryElastic, SteelShellEntersLikeTheRigidCylinder) {
 
 // The soft shell (E = 0.1 GPa) is the strongly coupled one of the series: the water it pushes
 // aside outweighs it, and the paper's staggered step lets its load swing from step to step past
-// the slam (mean change 0.34 of the mean load, measured 2026-12-22; 0.33 with the defaults until
-// then, particle shifting among them; 0.27 with Eq. 6's Laplacian on 4.01 l0, the default until
-// 2026-12-20). The implicit scheme (IQN-ILS with the defaults) iterates each step to a
-// consistent interface: the change falls to 0.15, at 3.79 iterations a step (2 of 250 at the
-// 30-iteration limit; 3.58-3.70 and 0-1 with the CFL number moved by up to 1%), and the entry
-// itself is the same (depth 94.1 against 92.9 mm, largest radial displacement 25.2 against 25.2
-// mm; measured on one and on two threads; until 2026-12-22 3.58 iterations, 94.0 mm; with
-// Eq. 6 0.17, 3.95
+// the slam (mean change 0.34 of the mean load, measured 2026-12-22; 0.33 before that day's change
+// of the steps; 0.27 with Eq. 6's Laplacian on 4.01 l0, the default until 2026-12-20). The
+// implicit scheme (IQN-ILS with the defaults) iterates each step to a consistent interface: the
+// change falls to 0.15, at 3.65 iterations a step (1 of 250 at the 30-iteration limit; 3.58-3.79
+// and 0-2 over perturbed runs: the steps changed or the CFL number moved by up to 1%), and the
+// entry itself is the same (depth 94.0 against 92.9 mm, largest radial displacement 25.2
+// against 25.2 mm; measured on one and on two threads; with Eq. 6 0.17, 3.95
 // iterations, 93.1 against 91.4 mm). Regression ceilings: the implicit change below 0.2 and
-// below 0.7 of the explicit one (measured 0.44; 0.62 with Eq. 6), at most 5 iterations a step on
+// below 0.7 of the explicit one (measured 0.45; 0.62 with Eq. 6), at most 5 iterations a step on
 // average and 3 steps at the limit; depth within 5% and radial displacement within 10% of the
 // explicit run's.
 double load_swing(const Columns& c) {
