@@ -21,6 +21,7 @@
 
 #include "common/case_loader.hpp"
 #include "common/clock.hpp"
+#include "common/step_size.hpp"
 #include "fluid_mps/solver.hpp"
 
 using namespace mpsfem;
@@ -55,7 +56,7 @@ int run(int argc, char** argv) {
                "set-up | PPE solve | PPE iterations | neighbours per particle |\n");
   std::fprintf(stderr, "|---|---|---|---|---|---|---|---|---|---|\n");
   while (solver.time() < end * (1.0 - 1e-9)) {
-    const double dt = std::min(solver.stable_dt(), end - solver.time());
+    const double dt = fit_to_end(solver.stable_dt(), end - solver.time());  // as fluid_mps steps
     const double start = wall_seconds();
     solver.step(dt);
     const double spent = wall_seconds() - start;
