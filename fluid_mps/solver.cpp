@@ -418,7 +418,8 @@ void Solver::fail(const char* who, std::size_t i, const std::string& what) const
 void Solver::check_health() const {
   const auto& t = cfg_.fluid().tank();
   const double l0 = model_.l0;
-  // Through a wall or the floor; spray that flies out over the top of a wall is drained.
+  // Through a wall or the floor (fluid cannot be: keep_in_tank puts it back); spray that flies
+  // out over the top of a wall is drained.
   auto outside = [&](double x, double y) {
     return ((x < t.lower().x() - l0 || x > t.upper().x() + l0) && y < t.upper().y()) ||
            y < t.lower().y() - l0;
@@ -430,9 +431,9 @@ void Solver::check_health() const {
         outside(ps_.r[0][i], ps_.r[1][i]))
       fail("body particle", i, "the body left the tank");
   }
-  // The first fluid particle (lowest index, whatever the thread count) that is not finite or has
-  // left the tank, and the first faster than the runaway limit (reported last: a body or tank
-  // breach usually flings particles too, and is the better diagnosis).
+  // The first fluid particle (lowest index, whatever the thread count) that is not finite, and
+  // the first faster than the runaway limit (reported last: a body or tank breach usually flings
+  // particles too, and is the better diagnosis).
   const std::size_t n = ps_.size();
   const double limit2 = runaway_speed_ * runaway_speed_;
   auto finite = [&](std::size_t i) {
@@ -443,11 +444,10 @@ void Solver::check_health() const {
 #pragma omp parallel for schedule(static) reduction(min : broken, runaway)
   for (std::size_t i = ps_.first_fluid; i < n; ++i) {
     const double u = ps_.u[0][i], v = ps_.u[1][i];
-    if (!finite(i) || outside(ps_.r[0][i], ps_.r[1][i])) broken = std::min(broken, i);
+    if (!finite(i)) broken = std::min(broken, i);
     if (u * u + v * v > limit2) runaway = std::min(runaway, i);
   }
-  if (broken < n)
-    fail("fluid particle", broken, finite(broken) ? "left the tank" : "a non-finite value");
+  if (broken < n) fail("fluid particle", broken, "a non-finite value");
   // Inside a closed solid (an obstacle or the body): nearer to one of its ghosts than to any of
   // its wall particles, which are its outermost layer.
   const std::size_t closed = scene_.first_closed, solids_end = ps_.first_fluid;

@@ -19,8 +19,8 @@ double surface_range(const mps::Solver& s, double l0) {
   const mps::Particles& ps = s.particles();
   std::map<int, std::pair<double, double>> top;  // the highest two of each column
   for (std::size_t i = ps.first_fluid; i < ps.size(); ++i) {
-    auto [it, fresh] = top.try_emplace(static_cast<int>(ps.r[0][i] / (4 * l0)), -1e300, -1e300);
-    auto& [first, second] = it->second;
+    auto& [first, second] =
+        top.try_emplace(static_cast<int>(ps.r[0][i] / (4 * l0)), -1e300, -1e300).first->second;
     const double y = ps.r[1][i];
     if (y > first)
       second = first, first = y;
