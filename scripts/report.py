@@ -520,10 +520,40 @@ def snapshot_grid(run, times, path, vmax=None, xlim=None, ylim=None):
     return True
 
 
+def gate_references():
+    """The elastic gate's free-end series in docs/reference: (source, quantity) -> [(t, d)], the
+    quantity dx or dy; the experiment (Antoci et al. 2007) and published particle solutions. A
+    series is named source_quantity."""
+    path = os.path.join(os.path.dirname(__file__), "..", "docs", "reference",
+                        "elastic_gate_antoci_2007_tip.csv")
+    found = {}
+    if os.path.exists(path):
+        with open(path) as f:
+            for row in csv.DictReader(l for l in f if not l.startswith("#")):
+                found.setdefault(tuple(row["series"].rsplit("_", 1)), []).append(
+                    (float(row["t"]), float(row["displacement"])))
+    return {k: sorted(v) for k, v in found.items()}
+
+
+def rms_against(t, d, pts):
+    """RMS of the run's series (t, d) minus a reference's points, over the points within the run,
+    and how many there were."""
+    inside = [(x, y) for x, y in pts if t[0] <= x <= t[-1]]
+    if not inside:
+        return float("nan"), 0
+    return math.sqrt(sum((interpolate(t, d, x) - y) ** 2 for x, y in inside) / len(inside)), len(inside)
+
+
 def gate_section(data, gates, to):
-    """Elastic gate: tip displacements against time, and gate shapes with the free surface."""
+    """Elastic gate: tip displacements against time beside the experiment and the published
+    solutions, and gate shapes with the free surface."""
     lines = []
-    fig, ax = plt.subplots(figsize=(6, 4))
+    refs = gate_references()
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for (src, q), pts in refs.items():
+        style = dict(marker="o" if q == "dx" else "s", ls="none", color="k", mfc="none" if q == "dy" else "k") \
+            if src == "experiment" else dict(ls=":", lw=1)
+        ax.plot([x for x, _ in pts], [y for _, y in pts], label=f"{src} {q}", **style)
     for n, s in gates.items():
         ax.plot(s["t"], s["tip_dx"], label=n + " dx")
         ax.plot(s["t"], s["tip_dy"], "--", label=n + " dy")
@@ -536,6 +566,19 @@ def gate_section(data, gates, to):
         lines.append(f"| {n} | {s['tip_dx'][k]:.4f} | {s['t'][k]:.3f} | {s['tip_dy'][k]:.4f} | "
                      f"{s['tip_dx'][-1]:.4f} | {s['t'][-1]:.3f} |")
     lines.append("")
+    if refs:
+        lines += ["RMS difference from each reference over its points within the run (m; the "
+                  "number of points in brackets), and each reference's peak:", "",
+                  "| run | " + " | ".join(f"{src} {q}" for src, q in refs) + " |",
+                  "|---|" + "---|" * len(refs)]
+        for n, s in gates.items():
+            cells = []
+            for (src, q), pts in refs.items():
+                r, k = rms_against(s["t"], s["tip_" + q], pts)
+                cells.append(f"{r:.4f} ({k})")
+            lines.append(f"| {n} | " + " | ".join(cells) + " |")
+        peaks = [max(pts, key=lambda p: p[1]) for pts in refs.values()]
+        lines += ["| reference's peak (m, at s) | " + " | ".join(f"{d:.4f} at {t:.3f}" for t, d in peaks) + " |", ""]
     for n in gates:
         path = f"gate_{n}.png"
         if snapshot_grid(data[n], GATE_TIMES, os.path.join(to, path), 1500, (0.0, 0.25), (-0.005, 0.16)):
