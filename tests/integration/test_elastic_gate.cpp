@@ -5,6 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "tests/support/coupled_run.hpp"
 #include "tests/support/csv.hpp"
@@ -28,24 +31,56 @@ double static_tip_deflection() {
   return kRho * kG / (6.0 * ei) * (h0 * 0.75 * std::pow(L, 4) + 0.55 * std::pow(L, 5));
 }
 
-// Antoci et al. (2007), Fig. 8 (the measured horizontal displacement of the free end), as read in
-// docs/validation.md: the gate opens to about 4 cm around t = 0.12-0.15 s (read to about 0.5 cm
-// and 0.02 s). The coarse run peaks within 15% of 4 cm (3.60 cm measured on one and on two
-// threads, 2026-12-22; 3.61 before that day's change of the steps; 3.58 with Eq. 6's
-// Laplacian on 4.01 l0, the default until 2026-12-20) and between 0.09 and 0.17 s: the
-// experiment's window widened by the reading's 0.02 s and by the 0.03 s that the particle
-// solutions published with it peak early, as ours does (0.104 s measured, 0.105 with Eq. 6). By
-// the
-// end of the run (0.18 s) the gate is closing again, by at least 10%.
-void expect_opens_as_in_the_experiment_and_recedes(const Columns& s) {
+// The free end's horizontal displacement against docs/reference/elastic_gate_antoci_2007_tip.csv
+// (Antoci et al. 2007's experiment and published particle solutions, as plotted in Ng et al.
+// 2020, Fig. 14; one reading). Measured on one and on two threads, 2026-12-22, identical:
+// - the rise, where every solution follows the experiment: 1.40 and 3.33 cm at its first two
+//   points (1.25 and 3.40 cm at 0.040 and 0.080 s); within 0.3 cm.
+// - the SPH-FEM of Yang et al. (2012) and the SPH-VCPM of Ng et al. (2020) over the run (to
+//   0.18 s): RMS difference 2.3 and 1.8 mm (1.6 and 1.2 mm at l0 = 1 mm); within 3 mm, under 8%
+//   of their peaks. Their peaks, 3.93 and 3.89 cm at 0.120 and 0.116 s; ours 3.60 cm at 0.104 s
+//   (3.70 cm at 0.113 s at 1 mm), -7.9% and 0.014 s early: within 12% and 0.03 s of their mean.
+// The experiment's gate opens further (4.64 cm at 0.16 s) and stays open near its peak to 0.36 s
+// while all these solutions close to 2.5-3.0 cm (docs/validation.md, "The elastic gate against
+// the experiment's series"): that gap is not asserted. By the end of the run the gate is closing
+// again, by at least 10%.
+void expect_opens_as_the_published_solutions_and_recedes(const Columns& s) {
   const auto& t = s.at("t");
   const auto& dx = s.at("tip_dx");
+  std::vector<std::pair<double, double>> run;
+  for (std::size_t i = 0; i < t.size(); ++i) run.emplace_back(t[i], dx[i]);
+  const std::string file = "elastic_gate_antoci_2007_tip.csv";
+  const auto experiment = mpsfem::testing::reference_points(file, "experiment_dx");
+  ASSERT_GE(experiment.size(), 2u);
+  for (std::size_t k = 0; k < 2; ++k)
+    EXPECT_NEAR(mpsfem::testing::interpolate(run, experiment[k].first), experiment[k].second, 0.003)
+        << "at t = " << experiment[k].first;
+  double peak_mean = 0.0, t_mean = 0.0;
+  for (const std::string key : {"yang_2012_dx", "ng_2020_dx"}) {
+    const auto published = mpsfem::testing::reference_points(file, key);
+    double sum = 0.0;
+    int n = 0;
+    for (const auto& [tp, d] : published) {
+      if (tp > t.back()) break;
+      const double e = mpsfem::testing::interpolate(run, tp) - d;
+      sum += e * e;
+      ++n;
+    }
+    ASSERT_GT(n, 10) << key;
+    const double rms = std::sqrt(sum / n);
+    ::testing::Test::RecordProperty("rms_" + key, std::to_string(rms));
+    EXPECT_LT(rms, 0.003) << key;
+    const auto top =
+        *std::max_element(published.begin(), published.end(),
+                          [](const auto& a, const auto& b) { return a.second < b.second; });
+    peak_mean += 0.5 * top.second;
+    t_mean += 0.5 * top.first;
+  }
   const auto peak = std::max_element(dx.begin(), dx.end()) - dx.begin();
   ::testing::Test::RecordProperty("peak_dx", std::to_string(dx[peak]));
   ::testing::Test::RecordProperty("peak_t", std::to_string(t[peak]));
-  EXPECT_NEAR(dx[peak], 0.04, 0.15 * 0.04);
-  EXPECT_GT(t[peak], 0.09);
-  EXPECT_LT(t[peak], 0.17);
+  EXPECT_NEAR(dx[peak], peak_mean, 0.12 * peak_mean);
+  EXPECT_NEAR(t[peak], t_mean, 0.03);
   EXPECT_LT(dx.back(), 0.9 * dx[peak]);
   // Water's added mass makes the opening slow against the gate's own period (about 0.07 s in
   // air), so the peak stays below the deflection the initial hydrostatic load would give
@@ -130,7 +165,7 @@ TEST(ElasticGate, OpensAndClosesWithoutLettingWaterThrough) {
   ASSERT_EQ(r.fluid->wait(10), 0) << r.fluid->log();
   ASSERT_EQ(r.structure->wait(10), 0) << r.structure->log();
   const Columns structure = read_csv(r.out + "/structure_series.csv");
-  expect_opens_as_in_the_experiment_and_recedes(structure);
+  expect_opens_as_the_published_solutions_and_recedes(structure);
   expect_forces_balance(read_csv(r.out + "/coupler_series.csv"));
   expect_free_end_rises_as_an_inextensible_beam_bends(structure);
   expect_no_water_across_the_gate(mpsfem::testing::read_snapshots(r.out + "/fluid.h5"));
