@@ -134,12 +134,12 @@ TEST(DamBreak, LateFrontSpeedLiesBetweenMartinAndMoyceColumns) {
 // impact at P1 (T = 2.43; measured +0.11 here on one and on two threads, 2026-12-22); while the
 // water piles up against the wall (3.5 <= T < 5.5) the load on the wall's lowest 80 mm, the
 // trapezoidal integral of the three sensors' means, is within 10% of theirs (measured -5.2% on
-// one and on two threads; -8.1% with Eq. 6's Laplacian on 4.01 l0, the default until
-// 2026-12-20). P1's and P3's means lie within 30% of theirs (+13.9% and +1.5%). P4, ten
-// particles up the wall, is the sensor the resolution limits (nearer at H / 80,
-// docs/validation.md): within 35% (-28.5%; -26.8 to -30.4% with the CFL number moved by up to 1%,
-// the scatter of any change to the steps). A regression ceiling: P1's step-to-step noise there
-// stays below 0.05 (0.019 measured).
+// two threads, -5.7% on one; -8.1% with Eq. 6's Laplacian on 4.01 l0, the default until
+// 2026-12-20). P1's and P3's means lie within 30% of theirs (+13.9% and +1.5%; on one thread +14.3%
+// and +0.8%). P4, ten particles up the wall, is the sensor the resolution limits (nearer at H / 80,
+// docs/validation.md): within 35% (-28.5%, -29.2% on one thread; -26.8 to -30.4% with the CFL
+// number moved by up to 1%, the scatter of any change to the steps). A regression ceiling: P1's
+// step-to-step noise there stays below 0.05 (0.019 measured on either).
 TEST(DamBreak, WallPressureFollowsLobovsky) {
   const char* sensors[] = {"P1", "P3", "P4"};
   const std::string file = mpsfem::testing::case_path("dam_break_lobovsky_coarse");

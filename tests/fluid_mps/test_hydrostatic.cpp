@@ -65,17 +65,16 @@ TEST(Hydrostatic, PressureIsRhoGhAndTheSurfaceStaysFlat) {
   mps::Solver solver(cfg, mps::build_scene(cfg, file));
   const double l0 = cfg.fluid().l0();
   const ProbeRecord record = run_and_probe(cfg, solver);
-  // Against theory, rho g h, within 5% (measured 2026-12-22: +1.23% on one and on two threads;
+  // Against theory, rho g h, within 5% (measured 2026-12-22: +1.23% on two threads, +1.21% on one;
   // +1.17% before that day's change of the steps; +0.38% with Eq. 6 on 4.01 l0, the default
   // until 2026-12-20).
   RecordProperty("pressure_error", std::to_string(record.error));
   EXPECT_NEAR(record.error, 0.0, 0.05);
   // Steady from step to step: half the change between successive steps, RMS, stays under 2% of
-  // rho g h (0.19% measured on one and on two threads, 0.22% before, 0.24% with Eq. 6 on 4.01
-  // l0; with Eq. 6, Eq. 4's
-  // gradient and divergence_relaxation = 0.5 0.50%, and with the paper's unrelaxed source,
-  // divergence_relaxation = 1, the probe flipped by 3.7% every step and the bottom particles by
-  // 20%).
+  // rho g h (0.19% measured on one and on two threads, 0.194 / 0.193%; 0.22% before, 0.24% with Eq.
+  // 6 on 4.01 l0; with Eq. 6, Eq. 4's gradient and divergence_relaxation = 0.5 0.50%, and with the
+  // paper's unrelaxed source, divergence_relaxation = 1, the probe flipped by 3.7% every step and
+  // the bottom particles by 20%).
   RecordProperty("pressure_flip", std::to_string(record.flip));
   EXPECT_LT(record.flip, 0.02);
 
@@ -99,9 +98,9 @@ TEST(Hydrostatic, PressureIsRhoGhAndTheSurfaceStaysFlat) {
   // Flat surface: the second-highest particle of each column lies within l0 of every other
   // column's on average over the second half second, and within 2 l0 at every step of it: the
   // surface particles wobble by about a spacing, and no water piles up. Regression ceilings
-  // (measured 2026-12-22 on one and on two threads: mean 0.59 l0, largest 1.00 l0; without
-  // particle shifting 0.61 and 0.97. The range at the run's end, asserted within l0 until then,
-  // reads anything from 0.3 to 0.95 l0 as the end time moves).
+  // (measured 2026-12-22 on one and on two threads: mean 0.59 l0, largest 1.00 l0, alike to 0.001
+  // l0; without particle shifting 0.61 and 0.97. The range at the run's end, asserted within l0
+  // until then, reads anything from 0.3 to 0.95 l0 as the end time moves).
   RecordProperty("surface_range_mean_l0", std::to_string(record.surface_mean));
   RecordProperty("surface_range_max_l0", std::to_string(record.surface_max));
   EXPECT_LT(record.surface_mean, 1.0);
@@ -123,9 +122,9 @@ ProbeRecord still_tank_with(const std::function<void(config::Fluid&)>& option) {
 // default since 2026-12-20, set here all the same) needs no relaxation of the source in still
 // water: the paper's source (divergence_relaxation 1), where
 // Eq. 6 on its 4.01 l0 flips by 4.9% (with Eq. 4's gradient). Against rho g h within 2% (+1.08%
-// measured on one and on two threads, 2026-12-22; +1.18% before that day's change of the steps;
-// -0.14% with Eq. 4's gradient); the flip below 1% (0.34% on one and two threads, 0.49% before;
-// 0.26% with Eq. 4's).
+// measured on one and on two threads alike, 2026-12-22; +1.18% before that day's change of the
+// steps; -0.14% with Eq. 4's gradient); the flip below 1% (0.34% on one and two threads, 0.49%
+// before; 0.26% with Eq. 4's).
 TEST(Hydrostatic, HigherOrderLaplacianOnTheGradientSupportHoldsStillWaterUnrelaxed) {
   const ProbeRecord record = still_tank_with([](config::Fluid& f) {
     f.set_laplacian_form(config::Fluid::HIGHER_ORDER);
@@ -139,10 +138,10 @@ TEST(Hydrostatic, HigherOrderLaplacianOnTheGradientSupportHoldsStillWaterUnrelax
 }
 
 // Khayyer & Gotoh's corrective matrix on the default gradient keeps still water at rho g h: within
-// 3% (-0.69% measured on one and on two threads, 2026-12-22; -0.64% before that day's change of
+// 3% (-0.69% measured on two threads, -0.74% on one, 2026-12-22; -0.64% before that day's change of
 // the steps; -1.27% with Eq. 6 on 4.01 l0, the default until 2026-12-20; +1.23% uncorrected),
-// its flip below 0.5% of rho g h, issue 16's bound (0.16%; 0.15% before; 0.33% with Eq. 6;
-// 0.19% uncorrected).
+// its flip below 0.5% of rho g h, issue 16's bound (0.16% on two threads, 0.15% on one; 0.15%
+// before; 0.33% with Eq. 6; 0.19% uncorrected).
 TEST(Hydrostatic, CorrectedGradientHoldsStillWater) {
   const ProbeRecord record =
       still_tank_with([](config::Fluid& f) { f.set_gradient_correction(true); });
@@ -152,11 +151,11 @@ TEST(Hydrostatic, CorrectedGradientHoldsStillWater) {
 
 // Khayyer & Gotoh 2011's error-compensating source (fluid.error_compensating_source) in place
 // of Eq. 8's relaxed weights holds still water unrelaxed: against rho g h within 1% (-0.19%
-// measured on one and on two threads, 2026-12-22; -0.17% before that day's change of the
-// steps), the flip below 1% (0.47%; 0.50% before: under issue 16's 0.5%, which the defaults
-// meet with 0.19%). Next to a moving body its
-// unrelaxed divergence term flips the load by half its mean (docs/validation.md, "The
-// error-compensating source"): an option, not the default.
+// measured on two threads, -0.18% on one, 2026-12-22; -0.17% before that day's change of the
+// steps), the flip below 1% (0.47% on two threads, 0.50% on one; 0.50% before: under issue 16's
+// 0.5%, which the defaults meet with 0.19%). Next to a moving body its unrelaxed divergence term
+// flips the load by half its mean (docs/validation.md, "The error-compensating source"): an option,
+// not the default.
 TEST(Hydrostatic, ErrorCompensatingSourceHoldsStillWater) {
   const ProbeRecord record =
       still_tank_with([](config::Fluid& f) { f.set_error_compensating_source(true); });

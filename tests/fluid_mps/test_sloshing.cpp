@@ -41,9 +41,9 @@ TEST(Sloshing, HeavedTankPressureFollowsTheApparentGravity) {
   const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
   const double mean_ratio = sy / (rho * h * sx);
   // Against rho g' h: the slope rho h within 5%, the mean of p over that of rho g' h 1 within 5%
-  // (measured 2026-12-22: slope 0.989 and mean 1.0119 on one and on two threads; 0.986 and
-  // 1.0133 before that day's change of the steps; 1.016 and 1.0066 with Eq. 6 on 4.01 l0, the
-  // default until 2026-12-20; the still tank's probe reads 1.0123, test_hydrostatic).
+  // (measured 2026-12-22: slope 0.989 and mean 1.0119 on two threads, 0.996 and 1.0123 on one;
+  // 0.986 and 1.0133 before that day's change of the steps; 1.016 and 1.0066 with Eq. 6 on 4.01 l0,
+  // the default until 2026-12-20; the still tank's probe reads 1.0123, test_hydrostatic).
   RecordProperty("slope_over_rho_h", std::to_string(slope / (rho * h)));
   RecordProperty("mean_over_rho_g_h", std::to_string(mean_ratio));
   EXPECT_NEAR(slope / (rho * h), 1.0, 0.05);
@@ -89,9 +89,10 @@ TEST(Sloshing, RolledTankSettlesToTheTiltedHydrostaticPressure) {
         rho * g * ((0.5 * width - p.x()) * std::sin(theta) + (level - p.y()) * std::cos(theta));
     RecordProperty(k == 0 ? "deep_side_error" : "shallow_side_error",
                    std::to_string(sum[k] / n / expected - 1.0));
-    // Within 2% (measured 2026-12-22 over 2.5-4 s: +1.05% and +1.25% on one and on two threads;
-    // +1.19% and +1.19% before that day's change of the steps; +0.83% and +1.03% with Eq. 6 on
-    // 4.01 l0, the default until 2026-12-20; the still tank's centre probe reads +1.23%).
+    // Within 2% (measured 2026-12-22 over 2.5-4 s: +1.05% and +1.25% on two threads, +1.25% and
+    // +1.61% on one; +1.19% and +1.19% before that day's change of the steps; +0.83% and +1.03%
+    // with Eq. 6 on 4.01 l0, the default until 2026-12-20; the still tank's centre probe reads
+    // +1.23%).
     EXPECT_NEAR(sum[k] / n, expected, 0.02 * expected) << "probe at x = " << p.x();
   }
 }
@@ -126,10 +127,10 @@ TEST(Sloshing, FreeSloshingKeepsLinearTheorysPeriod) {
       crossings.push_back(t[i] - smooth[i] * (t[i + 1] - t[i]) / (smooth[i + 1] - smooth[i]));
   ASSERT_GE(crossings.size(), 3u) << "no free sloshing after the sway";
   const double measured = 2.0 * (crossings.back() - crossings.front()) / (crossings.size() - 1);
-  // Against linear theory (0.7475 s) within 3% (measured 2026-12-22: +0.68% on one and on two
-  // threads; +0.89% before that day's change of the steps, -0.37% without particle shifting,
-  // -1.81% recorded at the build of 2026-12-20; +0.24% with Eq. 6 on 4.01 l0, the default until
-  // 2026-12-20; Eq. 4's pair sum instead sloshes 7-14% too fast).
+  // Against linear theory (0.7475 s) within 3% (measured 2026-12-22: +0.68% on two
+  // threads, +0.14% on one; +0.89% before that day's change of the steps, -0.37% without particle
+  // shifting, -1.81% recorded at the build of 2026-12-20; +0.24% with Eq. 6 on 4.01 l0, the default
+  // until 2026-12-20; Eq. 4's pair sum instead sloshes 7-14% too fast).
   RecordProperty("period_error", std::to_string(measured / period - 1.0));
   EXPECT_NEAR(measured, period, 0.03 * period);
 }
@@ -137,11 +138,12 @@ TEST(Sloshing, FreeSloshingKeepsLinearTheorysPeriod) {
 // Faltinsen et al.'s (2000) swayed tank at l0 = 20 mm over its first two sway periods, against
 // their measured elevation 0.05 m from the left wall. Checks against the experiment: the RMS
 // difference over t <= 2.6 s stays within 0.3 of their largest elevation there (0.142 m;
-// measured 0.19 of it on one and on two threads, 2026-12-22, 0.16 before that day's changes,
-// 0.20 with Eq. 6 on 4.01 l0, the default until 2026-12-20), and in each of their half-cycles
-// (between sign changes) the run's extreme of the same sign is within 0.035 m, a quarter of that
-// crest, of theirs (worst measured 0.019 m, 0.017 before, 0.022 with Eq. 6: the run's
-// crests and troughs overshoot theirs and come 0.04-0.2 s early; at l0 = 10 mm docs/validation.md).
+// measured 0.19 of it on one and on two threads (0.186 / 0.192), 2026-12-22, 0.16 before that day's
+// changes, 0.20 with Eq. 6 on 4.01 l0, the default until 2026-12-20), and in each of their
+// half-cycles (between sign changes) the run's extreme of the same sign is within 0.035 m, a
+// quarter of that crest, of theirs (worst measured 0.019 m on either, 0.017 before, 0.022 with Eq.
+// 6: the run's crests and troughs overshoot theirs and come 0.04-0.2 s early; at l0 = 10 mm
+// docs/validation.md).
 TEST(Sloshing, SwayedTankFollowsFaltinsensExperiment) {
   const auto data = mpsfem::testing::reference_points("sloshing_faltinsen_2000.csv");
   ASSERT_GE(data.size(), 100u) << "reference data not found beside the repository";

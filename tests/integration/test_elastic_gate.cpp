@@ -33,13 +33,14 @@ double static_tip_deflection() {
 
 // The free end's horizontal displacement against docs/reference/elastic_gate_antoci_2007_tip.csv
 // (Antoci et al. 2007's experiment and published particle solutions, as plotted in Ng et al.
-// 2020, Fig. 14; one reading). Measured on one and on two threads, 2026-12-22, identical:
+// 2020, Fig. 14; one reading). Measured 2026-12-22 on two threads (one thread in brackets):
 // - the rise, where every solution follows the experiment: 1.40 and 3.33 cm at its first two
 //   points (1.25 and 3.40 cm at 0.040 and 0.080 s); within 0.3 cm.
 // - the SPH-FEM of Yang et al. (2012) and the SPH-VCPM of Ng et al. (2020) over the run (to
-//   0.18 s): RMS difference 2.3 and 1.8 mm (1.6 and 1.2 mm at l0 = 1 mm); within 3 mm, under 8%
-//   of their peaks. Their peaks, 3.93 and 3.89 cm at 0.120 and 0.116 s; ours 3.60 cm at 0.104 s
-//   (3.70 cm at 0.113 s at 1 mm), -7.9% and 0.014 s early: within 12% and 0.03 s of their mean.
+//   0.18 s): RMS difference 2.32 and 1.84 mm (2.33, 1.85; 1.6 and 1.2 mm at l0 = 1 mm); within 3
+//   mm, under 8% of their peaks. Their peaks, 3.93 and 3.89 cm at 0.120 and 0.116 s; ours 3.60 cm
+//   at 0.104 s (3.70 cm at 0.113 s at 1 mm), -7.9% and 0.014 s early: within 12% and 0.03 s of
+//   their mean.
 // The experiment's gate opens further (4.64 cm at 0.16 s) and stays open near its peak to 0.36 s
 // while all these solutions close to 2.5-3.0 cm (docs/validation.md, "The elastic gate against
 // the experiment's series"): that gap is not asserted. By the end of the run the gate is closing

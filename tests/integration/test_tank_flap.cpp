@@ -60,9 +60,9 @@ TEST(TankFlap, SagsUnderWeightLessBuoyancyInTheHeavingFrame) {
   // Tip: -(rho_s - rho) t g' L^4 / (8 EI), its slope in g' times the first wet mode's dynamic
   // amplification 1 / (1 - (0.5 Hz / 3.3 Hz)^2) = 1.023. A structure that ignored the frame
   // would sag by its constant weight less a buoyancy growing with g': the slope's sign flips.
-  // Measured 2026-12-22: the mean +2.2% and the slope -7.7% on one and on two threads. A slope
-  // over one heave cycle scatters: over four more runs, the CFL number moved by up to 2%, the
-  // mean +0.1 to +3.2% and the slope -6.0 to +5.7% (+4.1% and +0.9% with Eq. 6 on 4.01 l0, the
+  // Measured 2026-12-22: the mean +2.2% and the slope -7.7% on two threads, +2.1% and -6.5% on one.
+  // A slope over one heave cycle scatters: over four more runs, the CFL number moved by up to 2%,
+  // the mean +0.1 to +3.2% and the slope -6.0 to +5.7% (+4.1% and +0.9% with Eq. 6 on 4.01 l0, the
   // default until 2026-12-20). Asserted: the mean within 8%, the slope within 15% (10% until
   // 2026-12-22, when a change of the steps alone moved it from -2.5% to -7.7%).
   const double ei = kE * kT * kT * kT / 12.0;
@@ -74,9 +74,9 @@ TEST(TankFlap, SagsUnderWeightLessBuoyancyInTheHeavingFrame) {
   EXPECT_NEAR(tip_slope, 1.023 * per_gravity, 0.15 * std::fabs(per_gravity));
 
   // The water's upward force: Archimedes, rho g' t L (the free end's push is along the flap).
-  // Measured 2026-12-22: the mean -2.9%, the slope +13.4% on one and on two threads; over the
-  // four perturbed runs above the mean -3.1 to -4.0% and the slope -12.1 to +6.9% (-5.1% and
-  // -6.8% with Eq. 6 on 4.01 l0, the default until 2026-12-20). Asserted: the mean within 10%,
+  // Measured 2026-12-22: the mean -2.9%, the slope +13.4% on two threads, -2.8% and +5.0% on one;
+  // over the four perturbed runs above the mean -3.1 to -4.0% and the slope -12.1 to +6.9% (-5.1%
+  // and -6.8% with Eq. 6 on 4.01 l0, the default until 2026-12-20). Asserted: the mean within 10%,
   // the slope within 25% (15% until 2026-12-22, when the change of the steps moved it from
   // -0.0% to +13.4%); an Archimedes that ignored the frame's g' would be 100% off. Before the
   // wall pressure was carried out to the face (fluid_mps/solver.cpp) the flap, two particles thick,
