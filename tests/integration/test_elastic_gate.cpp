@@ -43,8 +43,8 @@ double static_tip_deflection() {
 //   their mean.
 // The experiment's gate opens further (4.64 cm at 0.16 s) and stays open near its peak to 0.36 s
 // while all these solutions close to 2.5-3.0 cm (docs/validation.md, "The elastic gate against
-// the experiment's series"): that gap is not asserted. By the end of the run the gate is closing
-// again, by at least 10%.
+// the experiment's series", where a 4 MPa gate follows it): that gap is not asserted. By the end
+// of the run the gate is closing again, by at least 10%.
 void expect_opens_as_the_published_solutions_and_recedes(const Columns& s) {
   const auto& t = s.at("t");
   const auto& dx = s.at("tip_dx");
