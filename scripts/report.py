@@ -551,8 +551,11 @@ def gate_section(data, gates, to):
     refs = gate_references()
     fig, ax = plt.subplots(figsize=(7, 4.5))
     for (src, q), pts in refs.items():
-        style = dict(marker="o" if q == "dx" else "s", ls="none", color="k", mfc="none" if q == "dy" else "k") \
-            if src == "experiment" else dict(ls=":", lw=1)
+        if src == "experiment":  # measured points: filled circles dx, open squares dy
+            style = dict(marker="o" if q == "dx" else "s", ls="none", color="k",
+                         mfc="k" if q == "dx" else "none")
+        else:  # the published solutions: thin dotted lines
+            style = dict(ls=":", lw=1)
         ax.plot([x for x, _ in pts], [y for _, y in pts], label=f"{src} {q}", **style)
     for n, s in gates.items():
         ax.plot(s["t"], s["tip_dx"], label=n + " dx")
@@ -578,7 +581,8 @@ def gate_section(data, gates, to):
                 cells.append(f"{r:.4f} ({k})")
             lines.append(f"| {n} | " + " | ".join(cells) + " |")
         peaks = [max(pts, key=lambda p: p[1]) for pts in refs.values()]
-        lines += ["| reference's peak (m, at s) | " + " | ".join(f"{d:.4f} at {t:.3f}" for t, d in peaks) + " |", ""]
+        lines += ["| reference's peak (m, at s) | "
+                  + " | ".join(f"{d:.4f} at {t:.3f}" for t, d in peaks) + " |", ""]
     for n in gates:
         path = f"gate_{n}.png"
         if snapshot_grid(data[n], GATE_TIMES, os.path.join(to, path), 1500, (0.0, 0.25), (-0.005, 0.16)):
