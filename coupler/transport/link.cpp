@@ -63,6 +63,21 @@ bool Codec::decode(const zmq::message_t& frame, wire::Envelope& env) {
 
 namespace {
 
+// A signal that arrives during a send or a receive interrupts it (EINTR) before the frame has
+// left or been taken: it is done again. What the signal asks for is acted on where the loops read
+// its flag (common/interrupt.hpp); until this, a Ctrl-C landing inside a send made the coupler
+// report a live peer as disconnected.
+template <class Operation>
+auto retrying_on_signal(Operation&& operation) {
+  while (true) {
+    try {
+      return operation();
+    } catch (const zmq::error_t& e) {
+      if (e.num() != EINTR) throw;
+    }
+  }
+}
+
 // Waits for input; a signal (EINTR) counts as a timeout, so that the caller sees its flag.
 bool readable(zmq::socket_t& socket, std::chrono::milliseconds timeout) {
   zmq::pollitem_t item{socket.handle(), 0, ZMQ_POLLIN, 0};
@@ -108,9 +123,12 @@ Hub::Hub(zmq::context_t& context, const std::string& endpoint, std::int64_t max_
 }
 
 bool Hub::send(const std::string& peer, const wire::Envelope& env) {
+  zmq::message_t body = codec_.encode(env);
   try {
-    socket_.send(zmq::buffer(peer), zmq::send_flags::sndmore | zmq::send_flags::dontwait);
-    socket_.send(codec_.encode(env), zmq::send_flags::dontwait);
+    retrying_on_signal([&] {
+      return socket_.send(zmq::buffer(peer), zmq::send_flags::sndmore | zmq::send_flags::dontwait);
+    });
+    retrying_on_signal([&] { return socket_.send(body, zmq::send_flags::dontwait); });
     return true;
   } catch (const zmq::error_t&) {
     return false;  // EHOSTUNREACH: the peer disconnected
@@ -121,14 +139,14 @@ bool Hub::receive(std::string& peer, wire::Envelope& env, bool& malformed,
                   std::chrono::milliseconds timeout) {
   if (!readable(socket_, timeout)) return false;
   zmq::message_t id, frame;
-  (void)socket_.recv(id);
+  retrying_on_signal([&] { return socket_.recv(id); });
   peer.assign(static_cast<const char*>(id.data()), id.size());
   malformed = !id.more();
   if (id.more()) {
-    (void)socket_.recv(frame);
+    retrying_on_signal([&] { return socket_.recv(frame); });
     while (frame.more()) {  // drop extra frames: one envelope per message
       zmq::message_t extra;
-      (void)socket_.recv(extra);
+      retrying_on_signal([&] { return socket_.recv(extra); });
       frame.swap(extra);
       malformed = true;
     }
@@ -149,13 +167,14 @@ Link::Link(zmq::context_t& context, const std::string& endpoint)
 }
 
 void Link::send(const wire::Envelope& env) {
-  (void)socket_.send(codec_.encode(env), zmq::send_flags::dontwait);
+  zmq::message_t frame = codec_.encode(env);
+  retrying_on_signal([&] { return socket_.send(frame, zmq::send_flags::dontwait); });
 }
 
 bool Link::receive(wire::Envelope& env, std::chrono::milliseconds timeout) {
   if (!readable(socket_, timeout)) return false;
   zmq::message_t frame;
-  (void)socket_.recv(frame);
+  retrying_on_signal([&] { return socket_.recv(frame); });
   if (frame.more() || !Codec::decode(frame, env))
     throw UserError("malformed message from the coupler");
   return true;

@@ -1,9 +1,13 @@
 // The wire protocol: every message survives a round trip, and the coupler answers each kind of
 // bad input with one clear error instead of a crash or a hang.
 #include <gtest/gtest.h>
+#include <pthread.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <csignal>
 #include <filesystem>
+#include <thread>
 
 #include "coupler/transport/link.hpp"
 #include "tests/support/process.hpp"
@@ -52,6 +56,79 @@ TEST(Protocol, GarbageFrameIsNotAnEnvelope) {
   const std::string junk = "\xff\xff\xff\xff\x0f not a protobuf";
   wire::Envelope out;
   EXPECT_FALSE(transport::Codec::decode(zmq::message_t(junk.data(), junk.size()), out));
+}
+
+// A signal can land inside a send or a receive (ZeroMQ then fails it with EINTR); Ctrl-C and
+// scripts/run's SIGTERM do so at any moment. Every frame still arrives, each once: under a storm
+// of signals (a handler that returns, SIGUSR1, one every few microseconds) 2,000 frames each way
+// between a Hub and a Link, in lockstep, and none is left over. Before the transport retried
+// such a call, 1 to 4 of the 2,000 round trips failed in each of four runs here (one send in
+// fifty with no pause between the signals), and the coupler took such a failure for a peer that
+// had gone (run_script_stops_cleanly_on_sigterm failed once that way).
+extern "C" void ignore_signal(int) {}
+
+TEST(Protocol, SignalsDuringSendsAndReceivesLoseNoFrame) {
+  struct sigaction action {};
+  action.sa_handler = ignore_signal;
+  sigemptyset(&action.sa_mask);
+  struct sigaction previous {};
+  ASSERT_EQ(sigaction(SIGUSR1, &action, &previous), 0);
+  const std::string dir = ::testing::TempDir() + "/signals_" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  zmq::context_t context;
+  transport::Hub hub(context, "ipc://" + dir + "/s.sock");
+  transport::Link link(context, "ipc://" + dir + "/s.sock");
+  wire::Envelope env;
+  env.set_protocol_version(transport::kProtocolVersion);
+  env.mutable_heartbeat();
+  link.send(env);  // the hub learns the link's identity from its first frame
+  std::string peer;
+  bool malformed = false;
+  wire::Envelope in;
+  while (!hub.receive(peer, in, malformed, std::chrono::milliseconds(100))) {
+  }
+  std::atomic<bool> done{false};
+  const pthread_t target = pthread_self();
+  std::thread storm([&] {
+    while (!done) {
+      pthread_kill(target, SIGUSR1);
+      std::this_thread::sleep_for(std::chrono::microseconds(5));
+    }
+  });
+  // In lockstep, as the protocol goes: each frame is waited for (up to 2 s; a wait that a
+  // signal cuts short counts as a timeout) before the next is sent.
+  const auto arrives = [](auto&& receive) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+    while (std::chrono::steady_clock::now() < deadline)
+      if (receive()) return true;
+    return false;
+  };
+  constexpr int kFrames = 2000;
+  int sent = 0, to_link = 0, to_hub = 0, thrown = 0;
+  for (int i = 0; i < kFrames; ++i) {
+    try {
+      sent += hub.send(peer, env);
+      to_link += arrives([&] { return link.receive(in, std::chrono::milliseconds(10)); });
+      link.send(env);
+      to_hub += arrives([&] {
+        return hub.receive(peer, in, malformed, std::chrono::milliseconds(10)) && !malformed;
+      });
+    } catch (const std::exception&) {  // ZeroMQ's EINTR, or a frame read half
+      ++thrown;
+    }
+  }
+  done = true;
+  storm.join();
+  sigaction(SIGUSR1, &previous, nullptr);
+  EXPECT_FALSE(link.receive(in, std::chrono::milliseconds(50))) << "a frame arrived twice";
+  EXPECT_FALSE(hub.receive(peer, in, malformed, std::chrono::milliseconds(50)))
+      << "a frame arrived twice";
+  EXPECT_EQ(thrown, 0);
+  EXPECT_EQ(sent, kFrames);
+  EXPECT_EQ(to_link, kFrames);
+  EXPECT_EQ(to_hub, kFrames);
+  std::error_code ignored;
+  std::filesystem::remove_all(dir, ignored);
 }
 
 // A coupler process on a private endpoint, and raw links that play its participants.
