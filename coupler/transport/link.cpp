@@ -93,6 +93,15 @@ bool readable(zmq::socket_t& socket, std::chrono::milliseconds timeout) {
 // cannot hold an exit up for longer.
 constexpr int kLingerMs = 1000;
 
+// No limit on the messages queued for a peer (ZeroMQ's default is 1,000 a pipe, beyond which a
+// send without waiting fails). The protocol is lockstep, so what queues up is heartbeats, sent
+// while the peer works through a long step without reading; a queue full of them made the
+// coupler's next decision fail to leave, and the run hang.
+void unbounded_queues(zmq::socket_t& socket) {
+  socket.set(zmq::sockopt::sndhwm, 0);
+  socket.set(zmq::sockopt::rcvhwm, 0);
+}
+
 // libzmq replaces a stale ipc socket file silently, so a second coupler on the same path would
 // steal the first one's participants; refuse when something still listens there.
 void ensure_ipc_free(const std::string& endpoint) {
@@ -112,6 +121,7 @@ void ensure_ipc_free(const std::string& endpoint) {
 Hub::Hub(zmq::context_t& context, const std::string& endpoint, std::int64_t max_message_bytes)
     : socket_(context, zmq::socket_type::router) {
   socket_.set(zmq::sockopt::linger, kLingerMs);
+  unbounded_queues(socket_);
   socket_.set(zmq::sockopt::maxmsgsize, std::min(max_message_bytes, kMaxMessageBytes));
   socket_.set(zmq::sockopt::router_mandatory, true);
   if (endpoint.rfind("ipc://", 0) == 0) ensure_ipc_free(endpoint);
@@ -158,6 +168,7 @@ bool Hub::receive(std::string& peer, wire::Envelope& env, bool& malformed,
 Link::Link(zmq::context_t& context, const std::string& endpoint)
     : socket_(context, zmq::socket_type::dealer) {
   socket_.set(zmq::sockopt::linger, kLingerMs);
+  unbounded_queues(socket_);
   socket_.set(zmq::sockopt::maxmsgsize, kMaxMessageBytes);
   try {
     socket_.connect(endpoint);

@@ -7,6 +7,8 @@
 #include <atomic>
 #include <csignal>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <thread>
 
 #include "coupler/transport/link.hpp"
@@ -140,8 +142,8 @@ class CouplerUnderTest : public ::testing::Test {
     std::filesystem::create_directories(dir_);
     endpoint_ = "ipc://" + dir_ + "/c.sock";
     coupler_ = std::make_unique<Process>(
-        std::vector<std::string>{kBin + "/coupler", "--case", kCase, "--output", dir_, "--endpoint",
-                                 endpoint_},
+        std::vector<std::string>{kBin + "/coupler", "--case", case_file(), "--output", dir_,
+                                 "--endpoint", endpoint_},
         dir_ + "/coupler.log");
     // Wait for the bind, so that the order in which raw links say hello is the order sent.
     for (int i = 0; i < 500 && !std::filesystem::exists(dir_ + "/c.sock"); ++i)
@@ -178,9 +180,27 @@ class CouplerUnderTest : public ::testing::Test {
     ADD_FAILURE() << "no answer from the coupler";
     return e;
   }
+  virtual std::string case_file() { return kCase; }
   std::string dir_, endpoint_;
   zmq::context_t ctx_{1};
   std::unique_ptr<Process> coupler_;
+};
+
+// The stand-in case with a heartbeat every 0.1 ms and no silence timeout to speak of.
+class CouplerWithFastHeartbeats : public CouplerUnderTest {
+ protected:
+  std::string case_file() override {
+    std::ifstream in(kCase);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string from = "coupling { max_dt: 0.001 }";
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos);
+    text.replace(at, from.size(),
+                 "coupling { max_dt: 0.001 heartbeat_interval: 0.0001 participant_timeout: 60 }");
+    const std::string path = dir_ + "/fast_heartbeats.case";
+    std::ofstream(path) << text;
+    return path;
+  }
 };
 
 TEST_F(CouplerUnderTest, WrongProtocolVersionIsRefused) {
@@ -273,6 +293,34 @@ TEST_F(CouplerUnderTest, EndpointAlreadyInUseIsRefused) {
       dir_ + "/coupler2.log");
   EXPECT_EQ(second.wait(5), 1);
   EXPECT_NE(second.log().find("already in use"), std::string::npos) << second.log();
+}
+
+// A participant busy for a long step reads nothing, while the coupler, waiting on the other one,
+// sends it a heartbeat every interval; they queue (ZeroMQ's pipes, the socket's buffer). Here
+// up to 30,000 of them in 3 s (0.2 s apart by default, that is 100 minutes' worth): the decision
+// that follows them still arrives. With ZeroMQ's default limit of 1,000 queued messages a pipe, the
+// coupler's send of it failed silently once the queue was full, and both sides then waited
+// for each other, heartbeats flowing, forever.
+TEST_F(CouplerWithFastHeartbeats, DecisionReachesAParticipantThatReadNothingForSeconds) {
+  transport::Link fluid(ctx_, endpoint_), structure(ctx_, endpoint_);
+  fluid.send(hello(wire::FLUID));
+  structure.send(hello(wire::STRUCTURE));
+  ASSERT_TRUE(next(fluid).has_welcome());
+  ASSERT_TRUE(next(structure).has_welcome());
+  wire::Envelope p;
+  p.set_protocol_version(transport::kProtocolVersion);
+  p.mutable_dt_proposal()->set_dt_max(1e-4);
+  fluid.send(p);
+  std::this_thread::sleep_for(std::chrono::seconds(3));  // neither reads meanwhile
+  structure.send(p);
+  for (transport::Link* link : {&fluid, &structure}) {
+    wire::Envelope e;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (std::chrono::steady_clock::now() < deadline &&
+           !(link->receive(e, std::chrono::milliseconds(10)) && !e.has_heartbeat())) {
+    }
+    EXPECT_TRUE(e.has_dt_decision()) << "no decision after the heartbeats";
+  }
 }
 
 // A coupler still waiting for its participants (standin_long keeps the default 30 s connect
