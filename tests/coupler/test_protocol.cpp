@@ -171,6 +171,19 @@ class CouplerUnderTest : public ::testing::Test {
     }
     return e;
   }
+  // Both raw participants say hello and are welcomed.
+  void join(transport::Link& fluid, transport::Link& structure) {
+    fluid.send(hello(wire::FLUID));
+    structure.send(hello(wire::STRUCTURE));
+    ASSERT_TRUE(next(fluid).has_welcome());
+    ASSERT_TRUE(next(structure).has_welcome());
+  }
+  static wire::Envelope proposal(double dt_max) {
+    wire::Envelope e;
+    e.set_protocol_version(transport::kProtocolVersion);
+    e.mutable_dt_proposal()->set_dt_max(dt_max);
+    return e;
+  }
   // Next message that is not a heartbeat, within 5 s.
   wire::Envelope next(transport::Link& link) {
     wire::Envelope e;
@@ -243,10 +256,7 @@ TEST_F(CouplerUnderTest, SecondParticipantWithTheSameRoleIsRefused) {
 
 TEST_F(CouplerUnderTest, MessageOfTheWrongTypeStopsTheRunNamingTheSender) {
   transport::Link fluid(ctx_, endpoint_), structure(ctx_, endpoint_);
-  fluid.send(hello(wire::FLUID));
-  structure.send(hello(wire::STRUCTURE));
-  ASSERT_TRUE(next(fluid).has_welcome());
-  ASSERT_TRUE(next(structure).has_welcome());
+  ASSERT_NO_FATAL_FAILURE(join(fluid, structure));
   wire::Envelope wrong;
   wrong.set_protocol_version(transport::kProtocolVersion);
   wrong.mutable_state()->add_displacement(0.0);
@@ -262,13 +272,8 @@ TEST_F(CouplerUnderTest, MessageOfTheWrongTypeStopsTheRunNamingTheSender) {
 
 TEST_F(CouplerUnderTest, ArrayOfTheWrongLengthStopsTheRun) {
   transport::Link fluid(ctx_, endpoint_), structure(ctx_, endpoint_);
-  fluid.send(hello(wire::FLUID));
-  structure.send(hello(wire::STRUCTURE));
-  ASSERT_TRUE(next(fluid).has_welcome());
-  ASSERT_TRUE(next(structure).has_welcome());
-  wire::Envelope p;
-  p.set_protocol_version(transport::kProtocolVersion);
-  p.mutable_dt_proposal()->set_dt_max(1e-4);
+  ASSERT_NO_FATAL_FAILURE(join(fluid, structure));
+  const wire::Envelope p = proposal(1e-4);
   fluid.send(p);
   structure.send(p);
   ASSERT_TRUE(next(fluid).has_dt_decision());
@@ -303,13 +308,8 @@ TEST_F(CouplerUnderTest, EndpointAlreadyInUseIsRefused) {
 // for each other, heartbeats flowing, forever.
 TEST_F(CouplerWithFastHeartbeats, DecisionReachesAParticipantThatReadNothingForSeconds) {
   transport::Link fluid(ctx_, endpoint_), structure(ctx_, endpoint_);
-  fluid.send(hello(wire::FLUID));
-  structure.send(hello(wire::STRUCTURE));
-  ASSERT_TRUE(next(fluid).has_welcome());
-  ASSERT_TRUE(next(structure).has_welcome());
-  wire::Envelope p;
-  p.set_protocol_version(transport::kProtocolVersion);
-  p.mutable_dt_proposal()->set_dt_max(1e-4);
+  ASSERT_NO_FATAL_FAILURE(join(fluid, structure));
+  const wire::Envelope p = proposal(1e-4);
   fluid.send(p);
   std::this_thread::sleep_for(std::chrono::seconds(3));  // neither reads meanwhile
   structure.send(p);
