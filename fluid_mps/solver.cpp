@@ -613,26 +613,28 @@ void Solver::keep_in_tank() {
   // l0 / 2 from both, just outside the collision's reach, and a lone spray particle carries no
   // pressure to push it back. One that has passed the tank's face is mirrored back across it,
   // its velocity through the face reversed and scaled by the restitution, as a collision would.
-  // Over the top of a side wall it is free to go (drain()).
+  // Over the top of a side wall it is free to go (drain()); the last axis is the vertical.
   const auto& lower = scene_.tank_lower;
-  const double upper_x = scene_.tank_upper[0], top = scene_.tank_upper[1];
+  const auto& upper = scene_.tank_upper;
+  constexpr int up = kDim - 1;
   const double e = cfg_.fluid().collision_restitution();
   const std::size_t n = ps_.size();
   unsigned long returned = 0;
 #pragma omp parallel for schedule(static) reduction(+ : returned)
   for (std::size_t i = ps_.first_fluid; i < n; ++i) {
     bool back = false;
-    for (int d = 0; d < 2; ++d)
+    for (int d = 0; d < kDim; ++d)  // the side walls' lower faces and the floor
       if (ps_.r[d][i] < lower[d]) {
         ps_.r[d][i] = 2.0 * lower[d] - ps_.r[d][i];
         if (ps_.u[d][i] < 0.0) ps_.u[d][i] *= -e;
         back = true;
       }
-    if (ps_.r[0][i] > upper_x && ps_.r[1][i] < top) {
-      ps_.r[0][i] = 2.0 * upper_x - ps_.r[0][i];
-      if (ps_.u[0][i] > 0.0) ps_.u[0][i] *= -e;
-      back = true;
-    }
+    for (int d = 0; d < up; ++d)  // the side walls' upper faces, below their top
+      if (ps_.r[d][i] > upper[d] && ps_.r[up][i] < upper[up]) {
+        ps_.r[d][i] = 2.0 * upper[d] - ps_.r[d][i];
+        if (ps_.u[d][i] > 0.0) ps_.u[d][i] *= -e;
+        back = true;
+      }
     returned += back;
   }
   wall_returns_ += returned;

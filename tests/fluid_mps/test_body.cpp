@@ -101,10 +101,6 @@ TEST(PlateBody, GhostsFollowARigidTurnExactly) {
   }
 }
 
-}  // namespace
-
-namespace {
-
 // Spray flying at the tank's left wall, aimed between two of its wall particles (l0 apart, so
 // a particle on the line between them is l0 / 2 from both, just out of the collision's reach):
 // the wall is impermeable all the same. Exact property: the particle never passes the wall's
