@@ -8,13 +8,13 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <numbers>
 
 #include "common/case_loader.hpp"
 #include "common/checkpoint.hpp"
 #include "common/cli.hpp"
 #include "common/error.hpp"
 #include "common/interrupt.hpp"
+#include "common/shapes.hpp"
 #include "coupler/scheme/coupling_scheme.hpp"
 
 namespace {
@@ -85,11 +85,7 @@ unsigned long newest_restart(const std::string& dir) {
 // 64 KiB. A stranger's 200 MiB hello is cut off by ZeroMQ instead of stalling the coupler.
 std::int64_t max_message_bytes(const mpsfem::config::Case& cfg) {
   const double l0 = cfg.fluid().l0();
-  const auto& body = cfg.body();
-  const double surface = body.has_circle()
-                             ? 2.0 * std::numbers::pi * body.circle().radius()
-                             : 2.0 * (body.plate().length() + body.plate().thickness());
-  double points = 4.0 * surface / l0;
+  double points = 4.0 * mpsfem::wetted_length(cfg.body()) / l0;
   const auto& s = cfg.structure();
   if (s.has_fem()) points = std::max(points, 2.0 * s.fem().elements() * (s.fem().layers() + 1));
   if (s.has_rigid()) points = std::max(points, 1.0 * s.rigid().surface_nodes());

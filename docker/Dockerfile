@@ -9,7 +9,7 @@ RUN scripts/install-deps && MPSFEM_BUILD_DIR=/src/build scripts/test
 
 FROM ${BASE} AS runtime
 RUN apt-get update -qq && apt-get install -y -qq --no-install-recommends \
-      libzmq5 libprotobuf32 libhdf5-103-1 libcholmod3 libgomp1 \
+      libzmq5 libprotobuf32 libhdf5-103-1 libcholmod3 libgomp1 libgmsh4.8 \
       python3 python3-zmq python3-protobuf && rm -rf /var/lib/apt/lists/*
 COPY --from=build /src/build/bin/ /opt/mpsfem/bin/
 COPY --from=build /src/cases/ /opt/mpsfem/cases/

@@ -110,7 +110,7 @@ int fluid_main(int argc, char** argv) {
   if (cfg.fluid().threads() > 0) omp_set_num_threads(cfg.fluid().threads());
   refuse_what_cannot_fit(cfg, cl.case_file);
   mps::Solver solver(cfg, mps::build_scene(cfg, cl.case_file));
-  mps::Output output(cfg, cl.output_dir);
+  mps::Output output(cfg, solver.scene(), cl.output_dir);
   const mps::Scene& scene = solver.scene();
   std::fprintf(
       stderr, "fluid_mps: %zu particles (%zu fluid, %zu body), n0 = %.4f, lambda/l0^2 = %.4f\n",
@@ -182,10 +182,11 @@ int fluid_main(int argc, char** argv) {
     throw;
   }
   if (solver.wall_returns() > 0)
-    std::fprintf(stderr,
-                 "fluid_mps: %lu times a fluid particle crossed a tank wall (spray between two "
-                 "wall particles) and was put back\n",
-                 solver.wall_returns());
+    std::fprintf(
+        stderr,
+        "fluid_mps: %lu times a fluid particle crossed a tank wall or the body's face (spray "
+        "between two wall particles) and was put back\n",
+        solver.wall_returns());
   std::fprintf(stderr, "fluid_mps: finished at t = %g s after %lu steps\n", solver.time(),
                solver.steps());
   return 0;

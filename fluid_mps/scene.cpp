@@ -2,10 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <optional>
+#include <unordered_map>
 
 #include "common/error.hpp"
 #include "common/interrupt.hpp"
+#include "common/shapes.hpp"
 
 namespace mpsfem::mps {
 
@@ -66,6 +70,79 @@ double box_distance(double s, double d, double half_s, double half_d) {
   return std::hypot(std::max(qs, 0.0), std::max(qd, 0.0)) + std::min(std::max(qs, qd), 0.0);
 }
 
+// Points binned in square cells, for the layers' searches about a point: whether one lies within a
+// cell's size, and the nearest one, found among the cells within `rings` of the point's and exact
+// when it lies within (rings - 1) cells (else all points are searched).
+class PointGrid {
+ public:
+  explicit PointGrid(double cell) : cell_(cell) {}
+  void add(const Point& p) {
+    cells_[key(index(p[0]), index(p[1]))].push_back(points_.size());
+    points_.push_back(p);
+  }
+  bool any_within_cell(const Point& p) const {
+    const long long ci = index(p[0]), cj = index(p[1]);
+    for (long long i = ci - 1; i <= ci + 1; ++i)
+      for (long long j = cj - 1; j <= cj + 1; ++j)
+        if (const auto it = cells_.find(key(i, j)); it != cells_.end())
+          for (const std::size_t k : it->second)
+            if (std::hypot(points_[k][0] - p[0], points_[k][1] - p[1]) < cell_) return true;
+    return false;
+  }
+  // The nearest point's index and distance (-1 and infinity for an empty grid).
+  std::pair<std::int64_t, double> nearest(const Point& p, int rings) const {
+    std::int64_t best = -1;
+    double d_best = std::numeric_limits<double>::infinity();
+    auto consider = [&](std::size_t k) {
+      const double d = std::hypot(points_[k][0] - p[0], points_[k][1] - p[1]);
+      if (d < d_best) d_best = d, best = static_cast<std::int64_t>(k);
+    };
+    const long long ci = index(p[0]), cj = index(p[1]);
+    for (long long i = ci - rings; i <= ci + rings; ++i)
+      for (long long j = cj - rings; j <= cj + rings; ++j)
+        if (const auto it = cells_.find(key(i, j)); it != cells_.end())
+          for (const std::size_t k : it->second) consider(k);
+    if (d_best > (rings - 1) * cell_)
+      for (std::size_t k = 0; k < points_.size(); ++k) consider(k);
+    return {best, d_best};
+  }
+
+ private:
+  long long index(double x) const { return static_cast<long long>(std::floor(x / cell_)); }
+  static std::uint64_t key(long long i, long long j) {
+    return (static_cast<std::uint64_t>(i) << 32) ^ (static_cast<std::uint64_t>(j) & 0xffffffffULL);
+  }
+  double cell_;
+  std::vector<Point> points_;
+  std::unordered_map<std::uint64_t, std::vector<std::size_t>> cells_;
+};
+
+// The three boundary layers of a solid of any outline, (k + 1/2) l0 inside it (polygon.hpp),
+// with a ghost that would stand within l0 / 2 of a particle already placed left out (where the
+// offsets of a thin solid's two sides meet).
+std::array<geometry::Layer, kBoundaryLayers> outline_layers(const geometry::Outline& v, double l0) {
+  std::array<geometry::Layer, kBoundaryLayers> layers;
+  PointGrid placed(0.5 * l0);
+  for (int k = 0; k < kBoundaryLayers; ++k) {
+    const geometry::Layer all = geometry::inner_layer(v, (k + 0.5) * l0, l0);
+    for (std::size_t i = 0; i < all.points.size(); ++i) {
+      const Point& x = all.points[i];
+      if (k > 0 && placed.any_within_cell(x)) continue;  // crowded
+      layers[k].points.push_back(x);
+      layers[k].area_vectors.push_back(all.area_vectors[i]);
+      placed.add(x);
+    }
+  }
+  return layers;
+}
+
+// A fixed solid of any outline: its wall layer and two ghost layers.
+void add_outline_obstacle(const geometry::Outline& v, double l0, Particles& ps) {
+  const auto layers = outline_layers(v, l0);
+  for (int k = 0; k < kBoundaryLayers; ++k)
+    for (const Point& x : layers[k].points) ps.add(k == 0 ? Kind::Wall : Kind::Ghost, x);
+}
+
 // The body's wetted surface as interface particles, and its ghosts.
 struct BodyBuilder {
   Scene& scene;
@@ -106,6 +183,26 @@ struct BodyBuilder {
         ps.add(Kind::Ghost, x, static_cast<std::int32_t>(first + (nearest + walls) % walls));
       }
     }
+  }
+
+  // A polygon's layers (outline_layers): the wall particles in order around the outline, each
+  // with the area vector of its stretch; a ghost follows its nearest wall particle.
+  void polygon(const geometry::Outline& v, double l0) {
+    const auto layers = outline_layers(v, l0);
+    const std::size_t first = ps.size();
+    const auto m = static_cast<std::int32_t>(layers[0].points.size());
+    for (std::int32_t i = 0; i < m; ++i) {
+      const auto& a = layers[0].area_vectors[i];
+      const double area = std::hypot(a[0], a[1]);
+      wall(layers[0].points[i], {a[0] / area, a[1] / area}, area, 0.5 * l0);
+      scene.interface_neighbors.insert(scene.interface_neighbors.end(),
+                                       {(i + m - 1) % m, (i + 1) % m});
+    }
+    PointGrid walls(l0);
+    for (const Point& x : layers[0].points) walls.add(x);
+    for (int k = 1; k < kBoundaryLayers; ++k)
+      for (const Point& x : layers[k].points)
+        ps.add(Kind::Ghost, x, static_cast<std::int32_t>(first + walls.nearest(x, 4).first));
   }
 
   // n_s points along the plate (its length split evenly) by n_t across (l0 apart about the
@@ -158,9 +255,7 @@ struct BodyBuilder {
 
 // Signed distance from x to the body's solid as its particles represent it (negative inside).
 double body_distance(const config::Body& b, double l0, const Point& x) {
-  if (b.has_circle())
-    return std::hypot(x[0] - b.circle().center().x(), x[1] - b.circle().center().y()) -
-           b.circle().radius();
+  if (!b.has_plate()) return body_signed_distance(b, x[0], x[1]);
   const config::Plate& p = b.plate();
   const double a = p.angle() * std::numbers::pi / 180.0;
   const double dx = x[0] - p.root().x(), dy = x[1] - p.root().y();
@@ -176,6 +271,27 @@ double obstacle_distance(const config::Rectangle& o, double l0, const Point& x) 
                       0.5 * count(o.upper().y() - o.lower().y(), l0, 1) * l0);
 }
 
+// A solid's outline with its bounding box, for carving the water: the exact distance is taken only
+// for lattice points within the margin of the box.
+struct Carving {
+  geometry::Outline outline;
+  Point lo{}, hi{};
+  explicit Carving(geometry::Outline v) : outline(std::move(v)) {
+    for (int d = 0; d < kDim; ++d) {
+      const auto [a, b] =
+          std::minmax_element(outline.begin(), outline.end(),
+                              [d](const auto& p, const auto& q) { return p[d] < q[d]; });
+      lo[d] = (*a)[d];
+      hi[d] = (*b)[d];
+    }
+  }
+  bool carves(const Point& x, double margin) const {
+    for (int d = 0; d < kDim; ++d)
+      if (x[d] < lo[d] - margin || x[d] > hi[d] + margin) return false;
+    return geometry::signed_distance(outline, x) < margin;
+  }
+};
+
 }  // namespace
 
 double estimated_particles(const config::Case& cfg) {
@@ -188,10 +304,9 @@ double estimated_particles(const config::Case& cfg) {
   // Three layers along the tank's sides and floor, and around each solid.
   double boundary = (width(f.tank()) + 2.0 * height(f.tank())) / l0 + 2.0 * kBoundaryLayers;
   for (const config::Rectangle& o : f.obstacles()) boundary += 2.0 * (width(o) + height(o)) / l0;
-  if (cfg.has_body())
-    boundary += cfg.body().has_circle()
-                    ? 2.0 * std::numbers::pi * cfg.body().circle().radius() / l0
-                    : 2.0 * (cfg.body().plate().length() + cfg.body().plate().thickness()) / l0;
+  for (const config::Polygon& o : f.obstacle_outlines())
+    boundary += geometry::perimeter(outline_of(o)) / l0;
+  if (cfg.has_body()) boundary += wetted_length(cfg.body()) / l0;
   return count + kBoundaryLayers * boundary;
 }
 
@@ -203,19 +318,33 @@ Scene build_scene(const config::Case& cfg, const std::string& case_file) {
   add_tank(f.tank(), l0, scene);
   scene.first_closed = ps.size();
   for (const config::Rectangle& block : f.obstacles()) add_obstacle(block, l0, ps);
+  std::vector<Carving> outlines;
+  for (const config::Polygon& o : f.obstacle_outlines()) {
+    outlines.emplace_back(outline_of(o));
+    add_outline_obstacle(outlines.back().outline, l0, ps);
+  }
   ps.first_body = ps.size();
 
   const bool has_body = cfg.has_body();
+  const std::optional<Carving> body_carving = has_body && has_outline(cfg.body())
+                                                  ? std::optional<Carving>(body_outline(cfg.body()))
+                                                  : std::nullopt;
   if (has_body) {
     BodyBuilder builder{scene, ps};
     if (cfg.body().has_plate())
       builder.plate(cfg.body().plate(), l0);
+    else if (body_carving)
+      builder.polygon(body_carving->outline, l0);
     else
       builder.circle(cfg.body().circle(), l0);
     const auto& t = f.tank();
     for (std::size_t i = ps.first_body; i < ps.size(); ++i)
       if (ps.r[0][i] < t.lower().x() || ps.r[0][i] > t.upper().x() || ps.r[1][i] < t.lower().y())
-        throw UserError(case_file + ": body." + (cfg.body().has_plate() ? "plate" : "circle") +
+        throw UserError(case_file + ": body." +
+                        (cfg.body().has_plate()     ? "plate"
+                         : cfg.body().has_polygon() ? "polygon"
+                         : cfg.body().has_strip()   ? "strip"
+                                                    : "circle") +
                         " leaves fluid.tank (at " + std::to_string(ps.r[0][i]) + ", " +
                         std::to_string(ps.r[1][i]) + ")");
   }
@@ -223,12 +352,19 @@ Scene build_scene(const config::Case& cfg, const std::string& case_file) {
 
   // Water on each block's own lattice, carved around solids so that the first fluid layer sits
   // about l0 from their wall layer; a point half an l0 from a solid's particle boundary is in
-  // place, and the margin keeps round-off from carving it.
-  const double margin = (0.5 - 1e-6) * l0;
+  // place, and the margin keeps round-off from carving it. Along an outline's edges, at any
+  // angle to the lattice, the water's first row lies anywhere from the margin to the margin + l0
+  // off the face: a quarter l0 takes the still water's number density there to 0.71-1.09 n0,
+  // where half an l0 leaves particles at 0.65 n0 (tests/fluid_mps/test_outline.cpp).
+  const double margin = (0.5 - 1e-6) * l0, outline_margin = 0.25 * l0;
   auto in_solid = [&](const Point& x) {
-    if (has_body && body_distance(cfg.body(), l0, x) < margin) return true;
+    if (body_carving ? body_carving->carves(x, outline_margin)
+                     : has_body && body_distance(cfg.body(), l0, x) < margin)
+      return true;
     for (const config::Rectangle& o : f.obstacles())
       if (obstacle_distance(o, l0, x) < margin) return true;
+    for (const Carving& o : outlines)
+      if (o.carves(x, outline_margin)) return true;
     return false;
   };
   for (const config::Rectangle& w : f.water()) {

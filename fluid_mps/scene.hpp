@@ -1,7 +1,7 @@
 #pragma once
 // Builds the particle scene of a case: tank walls (one wall layer and two ghost layers), fixed
-// obstacles, water blocks on an l0 lattice, and the coupled body (a circle or a plate) as a wall
-// layer on its wetted surface with ghosts inside.
+// obstacles (blocks and outlines), water blocks on an l0 lattice, and the coupled body (a circle,
+// a plate or a polygon) as a wall layer on its wetted surface with ghosts inside.
 #include <vector>
 
 #include "case.pb.h"

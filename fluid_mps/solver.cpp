@@ -594,6 +594,7 @@ void Solver::step(double dt) {
   correct(dt);
   shift(dt);
   keep_in_tank();
+  keep_out_of_body();
   time_ += dt;
   ++steps_;
   check_health();
@@ -636,6 +637,71 @@ void Solver::keep_in_tank() {
         back = true;
       }
     returned += back;
+  }
+  wall_returns_ += returned;
+}
+
+void Solver::keep_out_of_body() {
+  // The body's wall layer is l0 apart like the tank's, and fast spray slips between two of its
+  // particles as between the tank's (keep_in_tank): at 30 m/s into water, 5 mm particles, the
+  // elastic wedge's jet root put one into its panel. A fluid particle nearer to one of the body's
+  // ghosts than to any of its wall particles has crossed the wetted face: it is mirrored back
+  // across the face of the nearest wall particle (its current normal, its depth inside), its
+  // velocity into the body relative to that particle's reversed and scaled by the restitution.
+  // One the mirror does not take out (past a corner) is left for check_health to report.
+  const std::size_t first = ps_.first_body, walls = first + scene_.interface_count;
+  const std::size_t n = ps_.size();
+  if (walls == first) return;
+  const double e = cfg_.fluid().collision_restitution();
+  // Only fluid within the support's reach of the body's box can be nearer to its particles.
+  std::array<double, kDim> lo, hi;
+  for (int d = 0; d < kDim; ++d) {
+    const auto [a, b] =
+        std::minmax_element(ps_.r[d].begin() + static_cast<std::ptrdiff_t>(first),
+                            ps_.r[d].begin() + static_cast<std::ptrdiff_t>(ps_.first_fluid));
+    lo[d] = *a - model_.re_lap;
+    hi[d] = *b + model_.re_lap;
+  }
+  unsigned long returned = 0;
+#pragma omp parallel for schedule(static) reduction(+ : returned)
+  for (std::size_t i = ps_.first_fluid; i < n; ++i) {
+    bool near = true;
+    for (int d = 0; d < kDim; ++d) near = near && ps_.r[d][i] >= lo[d] && ps_.r[d][i] <= hi[d];
+    if (!near) continue;
+    double nearest = std::numeric_limits<double>::infinity(), nearest_wall = nearest;
+    std::size_t which = 0, wall = 0;
+    for (const std::int32_t* jp = neighbors_.begin(i); jp != neighbors_.end(i); ++jp) {
+      const auto j = static_cast<std::size_t>(*jp);
+      if (j < first || j >= ps_.first_fluid) continue;
+      double r2 = 0.0;
+      for (int d = 0; d < kDim; ++d)
+        r2 += (ps_.r[d][j] - ps_.r[d][i]) * (ps_.r[d][j] - ps_.r[d][i]);
+      if (r2 < nearest) {
+        nearest = r2;
+        which = j;
+      }
+      if (j < walls && r2 < nearest_wall) {
+        nearest_wall = r2;
+        wall = j;
+      }
+    }
+    if (nearest == std::numeric_limits<double>::infinity() || which < walls ||
+        nearest_wall == std::numeric_limits<double>::infinity())
+      continue;
+    const std::size_t k = wall - first;
+    double depth = 0.0, vn = 0.0;  // below the face (< 0 inside), and the speed along n
+    for (int d = 0; d < kDim; ++d) {
+      const double normal = body_normals_[k * kDim + d];
+      depth += (ps_.r[d][i] - ps_.r[d][wall] - scene_.interface_depths[k] * normal) * normal;
+      vn += (ps_.u[d][i] - ps_.u[d][wall]) * normal;
+    }
+    if (depth >= 0.0) continue;
+    for (int d = 0; d < kDim; ++d) {
+      const double normal = body_normals_[k * kDim + d];
+      ps_.r[d][i] -= 2.0 * depth * normal;
+      if (vn < 0.0) ps_.u[d][i] -= (1.0 + e) * vn * normal;
+    }
+    ++returned;
   }
   wall_returns_ += returned;
 }

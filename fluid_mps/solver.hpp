@@ -82,8 +82,8 @@ class Solver {
   double time() const { return time_; }
   TankMotion::Pose tank_pose() const { return tank_.pose(time_); }  // the frame results are in
   unsigned long steps() const { return steps_; }
-  // Fluid particles that crossed a wall or the floor of the tank and were put back, over all
-  // steps (keep_in_tank in solver.cpp).
+  // Fluid particles that crossed a wall or the floor of the tank, or the body's wetted face, and
+  // were put back, over all steps (keep_in_tank and keep_out_of_body in solver.cpp).
   unsigned long wall_returns() const { return wall_returns_; }
 
  private:
@@ -100,6 +100,7 @@ class Solver {
   void correct(double dt);
   void shift(double dt);
   void keep_in_tank();
+  void keep_out_of_body();
   void reorder_fluid();
   // Removes the fluid beyond fluid.outflow_x and the spray that flew out over a wall.
   void drain();
@@ -125,7 +126,7 @@ class Solver {
     unsigned long steps = 0;
     unsigned long wall_returns = 0;
   } start_;
-  unsigned long wall_returns_ = 0;  // fluid particles put back across a tank wall, all steps
+  unsigned long wall_returns_ = 0;  // fluid particles put back across a wall, all steps
   bool repeatable_ = false;
   std::vector<double> body_reference_;  // positions of the body particles at t = 0
   std::vector<double> body_normals_;    // current normals of the interface particles

@@ -26,11 +26,27 @@ namespace {
 using namespace mpsfem;
 using Eigen::VectorXd;
 
-// structure_series.csv: centroid and load always; ring diameters or beam tip as the mesh allows.
+// The common velocity of a strip's or a Gmsh mesh's supports (zero for other structures): the
+// structure is solved in their frame, an inertial one, and moves with them besides its
+// deformation.
+std::array<double, 2> support_velocity(const config::Case& cfg) {
+  const auto& f = cfg.structure().fem();
+  const auto& supports = f.has_strip() ? f.strip().supports() : f.gmsh().supports();
+  if (supports.empty()) return {0.0, 0.0};
+  const config::Vector& v = supports[0].velocity();
+  return {v.x(), v.y()};
+}
+
+// structure_series.csv: centroid and load always; ring diameters, beam tip or a strip's probes
+// as the mesh allows.
 class Recorder {
  public:
   Recorder(const config::Case& cfg, const fem::Model& model, const std::string& dir)
-      : model_(model), mesh_(model.mesh()), entry_(cfg), tank_(cfg) {
+      : model_(model),
+        mesh_(model.mesh()),
+        entry_(cfg),
+        tank_(cfg),
+        support_velocity_(support_velocity(cfg)) {
     surface_.resize(2 * mesh_.interface.size());
     surface_velocity_.resize(surface_.size());
     std::vector<std::string> cols = {"t", "x", "y", "vx", "vy", "fx", "fy"};
@@ -38,6 +54,10 @@ class Recorder {
     if (ring_) cols.insert(cols.end(), {"d_vertical", "d_horizontal", "max_radial_dev"});
     if (ring_ && entry_.active()) cols.insert(cols.end(), {"penetration", "cd"});
     if (!mesh_.tip_nodes.empty()) cols.insert(cols.end(), {"tip_dx", "tip_dy"});
+    const auto& fem = cfg.structure().fem();
+    for (const config::DisplacementProbe& p :
+         fem.has_strip() ? fem.strip().probes() : fem.gmsh().probes())
+      cols.insert(cols.end(), {"dx_" + p.name(), "dy_" + p.name(), "dn_" + p.name()});
     // In a moving tank the results are in its frame; where the tank is (m, rad).
     if (tank_.moving()) cols.insert(cols.end(), {"tank_x", "tank_y", "tank_angle"});
     series_ = std::make_unique<TimeSeries>(dir + "/structure_series.csv",
@@ -62,7 +82,10 @@ class Recorder {
     }
     std::size_t k = 0;
     row_[k++] = t;
-    for (double ci : c) row_[k++] = ci / total_;
+    // The centroid where it is: with the supports' motion (u is relative to it).
+    const double moved[4] = {support_velocity_[0] * t, support_velocity_[1] * t,
+                             support_velocity_[0], support_velocity_[1]};
+    for (int q = 0; q < 4; ++q) row_[k++] = c[q] / total_ + moved[q];
     row_[k++] = fx;
     row_[k++] = fy;
     auto pos = [&](int n, int d) { return (d == 0 ? mesh_.x[n] : mesh_.y[n]) + u[n * dpn + d]; };
@@ -102,6 +125,13 @@ class Recorder {
       row_[k++] = dx;
       row_[k++] = dy;
     }
+    for (std::size_t q = 0; q < mesh_.probe_nodes.size(); ++q) {
+      const int n = mesh_.probe_nodes[q];
+      row_[k++] = u[n * dpn];
+      row_[k++] = u[n * dpn + 1];
+      row_[k++] =
+          u[n * dpn] * mesh_.probe_normals[2 * q] + u[n * dpn + 1] * mesh_.probe_normals[2 * q + 1];
+    }
     if (tank_.moving()) {
       const TankMotion::Pose pose = tank_.pose(t);
       row_[k++] = pose.x;
@@ -116,6 +146,7 @@ class Recorder {
   const fem::Mesh& mesh_;
   WaterEntry entry_;
   const TankMotion tank_;
+  const std::array<double, 2> support_velocity_;
   bool ring_ = false;
   std::unique_ptr<TimeSeries> series_;
   std::vector<double> row_, weight_, surface_, surface_velocity_;
@@ -183,17 +214,36 @@ class CoupledStructure final : public adapter::StructureSolver {
         series_every_(cfg.structure().series_every()),
         displacement_(2 * model.mesh().interface.size()),
         velocity_(displacement_.size()),
-        fluid_(Eigen::VectorXd::Zero(model.mesh().dofs())) {
+        fluid_(Eigen::VectorXd::Zero(model.mesh().dofs())),
+        support_velocity_(support_velocity(cfg)) {
     pressure_.reserve(model.mesh().interface.size());
   }
 
   double stable_dt() const override { return model_.stable_dt(); }
-  void keep_step_start() override { newmark_.keep(start_); }
-  void return_to_step_start() override { newmark_.restore(start_); }
-  void save(CheckpointWriter& w) const override { newmark_.save(w); }
-  void load(const CheckpointReader& r) override { newmark_.load(r); }
+  void keep_step_start() override {
+    newmark_.keep(start_);
+    start_time_ = time_;
+  }
+  void return_to_step_start() override {
+    newmark_.restore(start_);
+    time_ = start_time_;
+  }
+  void save(CheckpointWriter& w) const override {
+    newmark_.save(w);
+    w.put("time", time_);
+  }
+  void load(const CheckpointReader& r) override {
+    newmark_.load(r);
+    time_ = r.scalar("time");
+  }
+  // The interface's motion: the deformation and, for a strip, its supports' motion.
   adapter::Motion motion() override {
     model_.interface_motion(newmark_.displacement(), newmark_.velocity(), displacement_, velocity_);
+    for (std::size_t p = 0; p < displacement_.size() / 2; ++p)
+      for (int d = 0; d < 2; ++d) {
+        displacement_[2 * p + d] += support_velocity_[d] * time_;
+        velocity_[2 * p + d] += support_velocity_[d];
+      }
     return {displacement_, velocity_};
   }
   void step(const adapter::Load& l, double time, double dt, unsigned subcycles) override {
@@ -215,6 +265,7 @@ class CoupledStructure final : public adapter::StructureSolver {
     }
     solve_seconds_ += wall_seconds() - solve_start;
     substeps_ += subcycles;
+    time_ = time + dt;
   }
   void step_taken(double time, double) override {
     const double output_start = wall_seconds();
@@ -222,9 +273,19 @@ class CoupledStructure final : public adapter::StructureSolver {
     const auto [fx, fy] = resultant(model_.mesh(), fluid_);
     if (taken_ % series_every_ == 0)
       recorder_.record(time, newmark_.displacement(), newmark_.velocity(), fx, fy);
-    if (taken_ % snapshot_every_ == 0)
-      snapshots_.write(time, newmark_.displacement(), newmark_.velocity(),
+    if (taken_ % snapshot_every_ == 0) {
+      // The mesh where it is: its supports' motion added to the deformation.
+      const fem::Mesh& mesh = model_.mesh();
+      moved_ = newmark_.displacement();
+      moved_velocity_ = newmark_.velocity();
+      for (int n = 0; n < mesh.nodes(); ++n)
+        for (int d = 0; d < 2; ++d) {
+          moved_[n * mesh.dofs_per_node + d] += support_velocity_[d] * time;
+          moved_velocity_[n * mesh.dofs_per_node + d] += support_velocity_[d];
+        }
+      snapshots_.write(time, moved_, moved_velocity_,
                        fem::MeshSnapshots::FluidLoad{fluid_, pressure_});
+    }
     output_seconds_ += wall_seconds() - output_start;
   }
 
@@ -240,8 +301,10 @@ class CoupledStructure final : public adapter::StructureSolver {
   fem::MeshSnapshots& snapshots_;
   const unsigned long snapshot_every_, series_every_;
   std::vector<double> displacement_, velocity_;
-  VectorXd fluid_, load_;
+  VectorXd fluid_, load_, moved_, moved_velocity_;
   std::vector<double> pressure_;  // the last load's pressure per interface point
+  const std::array<double, 2> support_velocity_;
+  double time_ = 0.0, start_time_ = 0.0;  // at the end of the last step, and of the one before
   fem::Newmark::State start_;
   unsigned long taken_ = 0, substeps_ = 0;
   double solve_seconds_ = 0.0, output_seconds_ = 0.0;
@@ -285,10 +348,13 @@ int fem_main(int argc, char** argv) {
   if (analysis != "transient" && analysis != "coupled")
     throw UserError("--analysis takes static or transient, not '" + analysis + "'");
 
-  VectorXd v0 = VectorXd::Zero(mesh.dofs());  // the body's initial velocity, for every node
+  // The body's initial velocity for every node, in the frame of the supports (at rest for
+  // structures without moving supports).
+  VectorXd v0 = VectorXd::Zero(mesh.dofs());
+  const auto moving = support_velocity(cfg);
   for (int n = 0; n < mesh.nodes(); ++n) {
-    v0[n * mesh.dofs_per_node] = cfg.body().initial_velocity().x();
-    v0[n * mesh.dofs_per_node + 1] = cfg.body().initial_velocity().y();
+    v0[n * mesh.dofs_per_node] = cfg.body().initial_velocity().x() - moving[0];
+    v0[n * mesh.dofs_per_node + 1] = cfg.body().initial_velocity().y() - moving[1];
   }
   fem::Newmark newmark(model, &v0);
   const int every = cfg.structure().fem().snapshot_every();

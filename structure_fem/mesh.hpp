@@ -1,6 +1,7 @@
 #pragma once
 // The structure's finite element mesh, generated from the case: a ring around the body (the
-// cylindrical shell) or a clamped beam, of frame or plane elements.
+// cylindrical shell) or a clamped beam, of frame or plane elements, or frames along a strip's
+// mid-line held by supports.
 #include <array>
 #include <vector>
 
@@ -26,7 +27,11 @@ struct Mesh {
   // Nodes through which the ring's diameters are measured (0, 90, 180, 270 degrees), or -1.
   std::array<int, 4> diameter_nodes{-1, -1, -1, -1};
   std::vector<int> tip_nodes;  // free end of a beam
-  double min_edge = 0.0;       // shortest element edge, for Eq. 21
+  // Displacement probes: the node nearest to each, and the direction of dn there (a strip's
+  // mid-line's left normal; a Gmsh mesh's outward normal on its outline, zero inside).
+  std::vector<int> probe_nodes;
+  std::vector<double> probe_normals;
+  double min_edge = 0.0;  // shortest element edge, for Eq. 21
 
   int nodes() const { return static_cast<int>(x.size()); }
   int dofs() const { return nodes() * dofs_per_node; }

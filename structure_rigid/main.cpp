@@ -1,5 +1,6 @@
 // structure_rigid: the rigid-body structure participant, an alternative to structure_fem that
-// speaks the same protocol. Writes OUTPUT/structure_series.csv (and structure.h5).
+// speaks the same protocol. Writes OUTPUT/structure_series.csv (and structure.h5), and the load
+// it received along its surface at the fluid's snapshot steps (structure_surface.h5 and .xdmf).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -10,6 +11,7 @@
 #include "common/cli.hpp"
 #include "common/clock.hpp"
 #include "common/error.hpp"
+#include "common/snapshots.hpp"
 #include "common/time_series.hpp"
 #include "common/water_entry.hpp"
 #include "coupler/adapter/driver.hpp"
@@ -32,7 +34,7 @@ void record(TimeSeries& series, double t, const rigid::RigidBody& body, const Ei
                         body.v().z(),
                         f.x(),
                         f.y(),
-                        m.penetration(body.q().y() - m.radius),
+                        m.penetration(body.q().y() - m.keel_below_centre),
                         m.coefficient(f.y()),
                         pose.x,
                         pose.y,
@@ -40,16 +42,72 @@ void record(TimeSeries& series, double t, const rigid::RigidBody& body, const Ei
   series.append(std::span(row, tank.moving() ? std::size(row) : std::size(row) - 3));
 }
 
+// The load the body received along its surface, as the fluid's surface.h5 has the fluid's: the
+// interface nodes as a closed polyline where they are, the arc length s at each node's middle and
+// the pressure p it received (for a conservative transfer, its force's normal part over its
+// wetted length).
+class SurfaceLoad {
+ public:
+  SurfaceLoad(const rigid::RigidBody& body, const std::string& dir)
+      : body_(body), snapshots_(dir + "/structure_surface.h5", "Polyline", 2) {
+    const auto n = static_cast<std::size_t>(body.nodes());
+    std::vector<int> segments;
+    for (std::size_t k = 0; k < n; ++k) {
+      segments.insert(segments.end(), {static_cast<int>(k), static_cast<int>((k + 1) % n)});
+      arc_.push_back((k == 0 ? 0.0 : arc_.back() + 0.5 * body.areas()[k - 1]) +
+                     0.5 * body.areas()[k]);
+    }
+    snapshots_.set_connectivity(segments);
+    x_.resize(n);
+    y_.resize(n);
+    p_.assign(n, 0.0);
+    displacement_.resize(2 * n);
+    velocity_.resize(2 * n);
+  }
+  void received(const adapter::Load& load) {
+    const bool pressure = load.kind == adapter::LoadKind::Pressure;
+    const double c = std::cos(body_.q().z()), s = std::sin(body_.q().z());
+    for (std::size_t k = 0; k < p_.size(); ++k) {
+      const double nx = body_.reference_normals()[2 * k], ny = body_.reference_normals()[2 * k + 1];
+      p_[k] = pressure ? load.values[k]
+                       : -(load.values[2 * k] * (c * nx - s * ny) +
+                           load.values[2 * k + 1] * (s * nx + c * ny)) /
+                             body_.areas()[k];
+    }
+  }
+  void write(double t) {
+    body_.interface_state(displacement_, velocity_);
+    for (std::size_t k = 0; k < p_.size(); ++k) {
+      x_[k] = body_.reference_positions()[2 * k] + displacement_[2 * k];
+      y_[k] = body_.reference_positions()[2 * k + 1] + displacement_[2 * k + 1];
+    }
+    snapshots_.begin(t, p_.size());
+    snapshots_.write("x", x_);
+    snapshots_.write("y", y_);
+    snapshots_.write("s", arc_);
+    snapshots_.write("p", p_);
+    snapshots_.end();
+  }
+
+ private:
+  const rigid::RigidBody& body_;
+  Snapshots snapshots_;
+  std::vector<double> arc_, x_, y_, p_, displacement_, velocity_;
+};
+
 // The rigid body as the coupler's structure participant (coupler/adapter/driver.hpp).
 class CoupledBody final : public adapter::StructureSolver {
  public:
   CoupledBody(rigid::RigidBody& body, TimeSeries& series, const WaterEntry& measures,
-              const TankMotion& tank, unsigned long series_every)
+              const TankMotion& tank, unsigned long series_every, SurfaceLoad& surface,
+              unsigned long snapshot_every)
       : body_(body),
         series_(series),
         measures_(measures),
         tank_(tank),
         series_every_(series_every),
+        surface_(surface),
+        snapshot_every_(snapshot_every),
         displacement_(2 * body.nodes()),
         velocity_(2 * body.nodes()) {}
 
@@ -65,11 +123,13 @@ class CoupledBody final : public adapter::StructureSolver {
   }
   void step(const adapter::Load& l, double time, double dt, unsigned subcycles) override {
     load_ = body_.resultant(l);
+    surface_.received(l);
     const double h = dt / subcycles;
     for (unsigned s = 0; s < subcycles; ++s) body_.step(h, load_, time + (s + 1) * h);
   }
   void step_taken(double time, double) override {
     if (++taken_ % series_every_ == 0) record(series_, time, body_, load_, measures_, tank_);
+    if (taken_ % snapshot_every_ == 0) surface_.write(time);
   }
 
  private:
@@ -78,6 +138,8 @@ class CoupledBody final : public adapter::StructureSolver {
   const WaterEntry& measures_;
   const TankMotion& tank_;
   const unsigned long series_every_;
+  SurfaceLoad& surface_;
+  const unsigned long snapshot_every_;
   std::vector<double> displacement_, velocity_;
   Eigen::Vector3d load_ = Eigen::Vector3d::Zero();
   rigid::RigidBody::State start_{};
@@ -105,7 +167,11 @@ int rigid_main(int argc, char** argv) {
     const WaterEntry measures(cfg);
     // A resumed run's series continues the first run's: its row at the restart time is there.
     if (cl.restart_dir.empty()) record(series, 0.0, body, Eigen::Vector3d::Zero(), measures, tank);
-    CoupledBody coupled(body, series, measures, tank, cfg.structure().series_every());
+    // The surface's load at the fluid's snapshot steps (a coupling step is a fluid step).
+    SurfaceLoad surface(body, cl.output_dir);
+    if (cl.restart_dir.empty()) surface.write(0.0);
+    CoupledBody coupled(body, series, measures, tank, cfg.structure().series_every(), surface,
+                        cfg.fluid().snapshot_every());
     const adapter::Start start =
         adapter::restart(coupled, adapter::Role::Structure, cl.restart_dir, cl.restart_step);
     participant.initialize({2, body.reference_positions(), body.reference_normals(), body.areas(),

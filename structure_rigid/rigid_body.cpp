@@ -3,32 +3,63 @@
 #include <cmath>
 #include <numbers>
 
+#include "common/shapes.hpp"
+
 namespace mpsfem::rigid {
 
 RigidBody::RigidBody(const config::Case& cfg) : tank_(cfg) {
   const config::RigidStructure& r = cfg.structure().rigid();
-  mass_ = {r.mass(), r.mass(), r.moment_of_inertia()};
+  const config::Body& body = cfg.body();
   forced_ = r.forced_motion();
   free_ = {r.fix_x() ? 0.0 : 1.0, r.fix_y() ? 0.0 : 1.0, r.fix_rotation() ? 0.0 : 1.0};
-  const config::Circle& c = cfg.body().circle();
-  q0_ = {c.center().x(), c.center().y(), 0.0};
+  // The surface about the centre (a circle's, a polygon's centroid), and the section's area and
+  // polar moment for a body given by its density.
+  double area = 0.0, polar = 0.0;
+  if (has_outline(body)) {
+    // The interface nodes are the fluid's wall particles (the same layer, fluid.l0 apart and
+    // l0 / 2 inside the outline): KFBI pairs each particle with its own node, at any corner.
+    const geometry::Outline v = body_outline(body);
+    const geometry::Point2 c = geometry::centroid(v);
+    q0_ = {c[0], c[1], 0.0};
+    area = geometry::signed_area(v);
+    polar = geometry::polar_moment(v);
+    const double l0 = cfg.fluid().l0();
+    const geometry::Layer layer = geometry::inner_layer(v, 0.5 * l0, l0);
+    for (std::size_t i = 0; i < layer.points.size(); ++i) {
+      const auto& a = layer.area_vectors[i];
+      const double length = std::hypot(a[0], a[1]);
+      add_node(layer.points[i][0] - c[0], layer.points[i][1] - c[1], a[0] / length, a[1] / length,
+               length);
+    }
+  } else {
+    const config::Circle& c = body.circle();
+    q0_ = {c.center().x(), c.center().y(), 0.0};
+    const double radius = c.radius();
+    area = std::numbers::pi * radius * radius;
+    polar = 0.5 * area * radius * radius;
+    const int n = r.surface_nodes();
+    for (int i = 0; i < n; ++i) {
+      const double phi = 2.0 * std::numbers::pi * i / n;
+      const double nx = std::cos(phi), ny = std::sin(phi);
+      add_node(radius * nx, radius * ny, nx, ny, 2.0 * std::numbers::pi * radius / n);
+    }
+  }
+  const auto n = static_cast<unsigned>(areas_.size());
+  for (unsigned i = 0; i < n; ++i) segments_.insert(segments_.end(), {i, (i + 1) % n});
+  mass_ = r.has_density()
+              ? Eigen::Vector3d(r.density() * area, r.density() * area, r.density() * polar)
+              : Eigen::Vector3d(r.mass(), r.mass(), r.moment_of_inertia());
   q_ = q0_;
-  v_ = Eigen::Vector3d(cfg.body().initial_velocity().x(), cfg.body().initial_velocity().y(), 0.0)
+  v_ = Eigen::Vector3d(body.initial_velocity().x(), body.initial_velocity().y(), 0.0)
            .cwiseProduct(free_);
   a_ = acceleration(Eigen::Vector3d::Zero(), 0.0);  // replaced by the first step's load
+}
 
-  const int n = r.surface_nodes();
-  const double radius = c.radius();
-  for (int i = 0; i < n; ++i) {
-    const double phi = 2.0 * std::numbers::pi * i / n;
-    const double nx = std::cos(phi), ny = std::sin(phi);
-    offsets_.insert(offsets_.end(), {radius * nx, radius * ny});
-    positions0_.insert(positions0_.end(), {q0_.x() + radius * nx, q0_.y() + radius * ny});
-    normals0_.insert(normals0_.end(), {nx, ny});
-    areas_.push_back(2.0 * std::numbers::pi * radius / n);
-    segments_.insert(segments_.end(),
-                     {static_cast<unsigned>(i), static_cast<unsigned>((i + 1) % n)});
-  }
+void RigidBody::add_node(double ox, double oy, double nx, double ny, double area) {
+  offsets_.insert(offsets_.end(), {ox, oy});
+  positions0_.insert(positions0_.end(), {q0_.x() + ox, q0_.y() + oy});
+  normals0_.insert(normals0_.end(), {nx, ny});
+  areas_.push_back(area);
 }
 
 void RigidBody::interface_state(std::span<double> displacement, std::span<double> velocity) const {

@@ -1,9 +1,10 @@
 #pragma once
 // A rigid body in the plane: three degrees of freedom (x, y, theta) about its centre, a surface
-// of interface nodes on a circle, gravity, optional fixed degrees of freedom, integrated by
-// Newmark's average acceleration (Eqs. 14-15 with beta = 1/4, gamma = 1/2). In a moving tank
-// (tank_motion) it moves in the tank's frame: the frame's body force at its centre, and the
-// Euler moment -I alpha of the frame's angular acceleration (the centrifugal and Coriolis
+// of interface nodes on a circle or a polygon (its centre the centroid), its mass and moment of
+// inertia given or from a density and the shape, gravity, optional fixed degrees of freedom,
+// integrated by Newmark's average acceleration (Eqs. 14-15 with beta = 1/4, gamma = 1/2). In a
+// moving tank (tank_motion) it moves in the tank's frame: the frame's body force at its centre, and
+// the Euler moment -I alpha of the frame's angular acceleration (the centrifugal and Coriolis
 // forces of a rigid body have no moment about its centre in the plane).
 #include <Eigen/Dense>
 #include <span>
@@ -57,6 +58,8 @@ class RigidBody {
 
  private:
   Eigen::Vector3d acceleration(const Eigen::Vector3d& fluid_load, double t) const;
+  // A node at offset (ox, oy) from the centre q0_, its outward normal and wetted length.
+  void add_node(double ox, double oy, double nx, double ny, double area);
 
   Eigen::Vector3d mass_;  // m, m, I
   Eigen::Vector3d free_;  // 1 for a free degree of freedom, 0 for a fixed one
