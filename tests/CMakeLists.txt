@@ -53,6 +53,7 @@ mpsfem_test(test_rigid_body LABEL unit SOURCES structure_rigid/test_rigid_body.c
 mpsfem_test(test_mps_operators LABEL unit SOURCES fluid_mps/test_operators.cpp)
 mpsfem_test(test_pressure_solver LABEL unit SOURCES fluid_mps/test_pressure_solver.cpp)
 mpsfem_test(test_mps_body LABEL unit SOURCES fluid_mps/test_body.cpp)
+mpsfem_test(test_outline LABEL unit SOURCES fluid_mps/test_outline.cpp)
 mpsfem_test(test_repeat_step LABEL unit THREADS 2 SOURCES fluid_mps/test_repeat_step.cpp)
 mpsfem_test(test_relaxation LABEL unit SOURCES fluid_mps/test_relaxation.cpp)
 mpsfem_test(test_fem LABEL unit SOURCES structure_fem/test_fem.cpp)
@@ -88,6 +89,8 @@ mpsfem_test(test_hydrostatic LABEL slow THREADS 2 SOURCES fluid_mps/test_hydrost
 mpsfem_test(test_sloshing LABEL slow THREADS 2 SOURCES fluid_mps/test_sloshing.cpp)
 mpsfem_test(test_dam_break LABEL slow THREADS 2 SOURCES fluid_mps/test_dam_break.cpp)
 mpsfem_test(test_water_entry LABEL slow THREADS 2 SOURCES integration/test_water_entry.cpp
+            LAUNCHES ${MPSFEM_PROCESSES})
+mpsfem_test(test_wedge LABEL slow THREADS 2 SOURCES integration/test_wedge.cpp
             LAUNCHES ${MPSFEM_PROCESSES})
 mpsfem_test(test_elastic_gate LABEL slow THREADS 2 SOURCES integration/test_elastic_gate.cpp
             LAUNCHES ${MPSFEM_PROCESSES})

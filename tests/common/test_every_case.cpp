@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "common/case_loader.hpp"
+#include "common/shapes.hpp"
 #include "fluid_mps/scene.hpp"
 #include "structure_fem/model.hpp"
 #include "structure_rigid/rigid_body.hpp"
@@ -19,7 +20,7 @@ using namespace mpsfem;
 
 std::vector<std::string> every_case() {
   std::vector<std::string> files;
-  for (const char* dir : {"/cases", "/tests/cases"})
+  for (const char* dir : {"/cases", "/tests/cases", "/examples/hull_section"})
     for (const auto& e : std::filesystem::directory_iterator(std::string(MPSFEM_SOURCE_DIR) + dir))
       if (e.path().extension() == ".case") files.push_back(e.path().string());
   std::sort(files.begin(), files.end());
@@ -57,7 +58,8 @@ void expect_water_volume(const config::Case& cfg, const mps::Scene& scene) {
 }
 
 // u^T M u for a unit translation is the structure's mass per unit depth: rho t times the ring's
-// mid-line (a polygon of `elements` sides) or the beam's length.
+// mid-line (a polygon of `elements` sides), the beam's length or the strip's mid-line, or rho
+// times a Gmsh mesh's area.
 void expect_structure_mass(const config::Case& cfg) {
   const fem::Model model(cfg);
   const fem::Mesh& mesh = model.mesh();
@@ -70,6 +72,17 @@ void expect_structure_mass(const config::Case& cfg) {
     const double t = fem.thickness(), mid = cfg.body().circle().radius() - 0.5 * t;
     const int n = fem.elements();
     expected = fem.density() * t * 2.0 * n * mid * std::sin(std::numbers::pi / n);
+  } else if (fem.has_gmsh()) {  // rho times the mesh's area
+    for (const auto& q : mesh.quads)
+      for (int c = 0; c < 4; ++c)
+        expected += 0.5 * fem.density() *
+                    (mesh.x[q[c]] * mesh.y[q[(c + 1) % 4]] - mesh.x[q[(c + 1) % 4]] * mesh.y[q[c]]);
+  } else if (fem.has_strip()) {  // rho t times the mid-line's length
+    const auto& strip = cfg.body().strip();
+    for (int i = 0; i + 1 < strip.points_size(); ++i)
+      expected += fem.density() * strip.thickness() *
+                  std::hypot(strip.points(i + 1).x() - strip.points(i).x(),
+                             strip.points(i + 1).y() - strip.points(i).y());
   } else {
     const bool plate = cfg.has_body() && cfg.body().has_plate();
     const double t = plate ? cfg.body().plate().thickness() : fem.thickness();
@@ -80,15 +93,28 @@ void expect_structure_mass(const config::Case& cfg) {
   EXPECT_GT(model.stable_dt(), 0.0);
 }
 
-// The rigid body's interface points are spread evenly over its circle: their lengths add up to
-// the circumference, and a uniform pressure has no resultant.
+// The rigid body's interface points cover its outline (a circle's evenly, a polygon's as the
+// fluid's wall layer): their lengths add up to the outline's (a polygon's corner point carries
+// the resultant of its two half-stretches, shorter than their sum by under l0 a corner), and a
+// uniform pressure has no resultant.
 void expect_rigid_interface(const config::Case& cfg) {
   const rigid::RigidBody body(cfg);
-  EXPECT_EQ(body.nodes(), cfg.structure().rigid().surface_nodes());
-  double length = 0.0;
-  for (double a : body.areas()) length += a;
-  const double circumference = 2.0 * std::numbers::pi * cfg.body().circle().radius();
-  EXPECT_NEAR(length, circumference, 1e-12 * circumference);
+  if (cfg.body().has_circle()) {
+    EXPECT_EQ(body.nodes(), cfg.structure().rigid().surface_nodes());
+  }
+  double length = 0.0, fx = 0.0, fy = 0.0;
+  for (int i = 0; i < body.nodes(); ++i) {
+    length += body.areas()[i];
+    fx += body.areas()[i] * body.reference_normals()[2 * i];
+    fy += body.areas()[i] * body.reference_normals()[2 * i + 1];
+  }
+  const double outline = wetted_length(cfg.body());
+  if (cfg.body().has_circle()) {
+    EXPECT_NEAR(length, outline, 1e-12 * outline);
+  } else {
+    EXPECT_NEAR(length, outline, cfg.body().polygon().points_size() * cfg.fluid().l0());
+  }
+  EXPECT_NEAR(std::hypot(fx, fy), 0.0, 1e-9 * outline);
 }
 
 class EveryCase : public ::testing::TestWithParam<std::string> {};

@@ -163,4 +163,45 @@ TEST(Hydrostatic, ErrorCompensatingSourceHoldsStillWater) {
   EXPECT_LT(record.flip, 0.01);
 }
 
+// Still water 0.3 m deep over a tank floor that rises as a beach at 34 degrees to 0.2 m (an
+// obstacle outline on the floor, against the wall; l0 = 10 mm, 1 s), and over the flat floor:
+// over the second half second, the mean pressure 50 mm above the slope and the fluid's mean speed.
+std::pair<double, double> still_water(bool beach) {
+  std::string text = R"(name: "beach" end_time: 1.0 gravity { y: -9.81 }
+fluid { density: 1000 l0: 0.01
+  tank { lower { x: 0 y: 0 } upper { x: 0.6 y: 0.5 } }
+  water { lower { x: 0 y: 0 } upper { x: 0.6 y: 0.3 } }
+)";
+  if (beach)
+    text +=
+        "  obstacle_outlines { points { x: 0.3 y: 0 } points { x: 0.6 y: 0 } "
+        "points { x: 0.6 y: 0.2 } }\n";
+  text += "}\n";
+  const config::Case cfg = parse_case(text, "beach.case");
+  mps::Solver solver(cfg, mps::build_scene(cfg, "beach.case"));
+  double p_sum = 0.0, speed_sum = 0.0;
+  int count = 0;
+  mpsfem::testing::run_fluid(cfg, solver, [&](const mps::Solver& s) {
+    if (s.time() < 0.5) return;
+    p_sum += s.probe_pressure(0.45, 0.15);
+    const mps::Particles& ps = s.particles();
+    double speed = 0.0;
+    for (std::size_t i = ps.first_fluid; i < ps.size(); ++i)
+      speed += std::hypot(ps.u[0][i], ps.u[1][i]);
+    speed_sum += speed / static_cast<double>(ps.size() - ps.first_fluid);
+    ++count;
+  });
+  return {p_sum / count / (1000.0 * 9.81 * 0.15), speed_sum / count};
+}
+
+// The pressure over the slope within 3% of rho g h (measured +1.1% on two threads; the flat
+// floor's +2.3% at the same point) and the water as still as over the flat floor, within 30%
+// (measured 0.0513 m/s against 0.0486, the lattice's settling).
+TEST(Hydrostatic, WaterOverASlopedBeachStaysHydrostatic) {
+  const auto [p_beach, speed_beach] = still_water(true);
+  const auto [p_flat, speed_flat] = still_water(false);
+  EXPECT_NEAR(p_beach, 1.0, 0.03);
+  EXPECT_LT(speed_beach, 1.3 * speed_flat);
+}
+
 }  // namespace

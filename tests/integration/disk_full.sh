@@ -54,7 +54,7 @@ for f in sorted(os.listdir(d)):
         assert rows and text.endswith("\n"), f"{f}: no header or a partial row"
         assert all(len(r) == len(rows[0]) for r in rows), f"{f}: a partial row"
         checked.append(f"{f} ({len(rows) - 1} rows)")
-assert len(checked) == 7, checked
+assert len(checked) == 9, checked
 print("read back:", ", ".join(checked))
 PY
 umount "$work/disk"

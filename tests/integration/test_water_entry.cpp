@@ -13,6 +13,7 @@
 
 #include "tests/support/coupled_run.hpp"
 #include "tests/support/csv.hpp"
+#include "tests/support/edited_case.hpp"
 
 namespace {
 
@@ -44,21 +45,8 @@ Result run(const std::string& name, const std::string& structure) {
 // The case `name` with each `from` of its text replaced by `to`, run as `name`_`tag`.
 Result run_variant(const std::string& name, const std::string& structure, const std::string& tag,
                    const std::vector<std::pair<std::string, std::string>>& edits) {
-  std::ifstream in(kCases + name + ".case");
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string edited = text.str();
-  for (const auto& [from, to] : edits) {
-    const auto at = edited.find(from);
-    EXPECT_NE(at, std::string::npos) << name << ".case has no '" << from << "'";
-    if (at != std::string::npos) edited.replace(at, from.size(), to);
-  }
-  const std::string file =
-      ::testing::TempDir() + "/" + name + "_" + tag + "_" + std::to_string(::getpid()) + ".case";
-  std::ofstream(file) << edited;
-  Result r = run_file(file, structure, name + "_" + tag);
-  std::filesystem::remove(file);
-  return r;
+  const auto file = mpsfem::testing::edited_case(kCases + name + ".case", name + "_" + tag, edits);
+  return run_file(file.path, structure, name + "_" + tag);
 }
 
 // y(t) at `when`, linear between the samples of a time series (clamped at its ends).
@@ -311,6 +299,30 @@ TEST(WaterEntryElastic, ShellOfFramesDeformsLikeTheShellOfPlaneElements) {
   RecordProperty("depth_mm", std::to_string(1e3 * depth) + " " +
                                  std::to_string(1e3 * plane.structure.at("penetration").back()));
   EXPECT_NEAR(plane.structure.at("penetration").back(), depth, 0.03 * depth);
+}
+
+// The same plane-element shell meshed by Gmsh (cases/shell_gmsh.geo, read through Gmsh's API;
+// the fluid's body the mesh's outline, thinned to l0) enters as the built-in one: the first
+// slam's vertical flattening within 3% (measured -0.7%) and the centre's descent at 0.05 and
+// 0.1 s within 4% (measured +2.3% and +2.2% on two threads and on one: the outline is a polygon
+// of 43 sides at l0 = 8 mm).
+TEST(WaterEntryElastic, ShellMeshedByGmshEntersAsTheBuiltInShell) {
+  const Result gmsh = run("water_entry_elastic_e1_gmsh_coarse", "structure_fem");
+  const Result plane = run("water_entry_elastic_e1_plane_coarse", "structure_fem");
+  const Columns& g = gmsh.structure;
+  const Columns& p = plane.structure;
+  double flat_g = 0.0, flat_p = 0.0;
+  for (std::size_t k = 0; k < g.at("t").size() && g.at("t")[k] < 0.02; ++k)
+    flat_g = std::min(flat_g, g.at("dy_top")[k] - g.at("dy_keel")[k]);
+  for (std::size_t k = 0; k < p.at("t").size() && p.at("t")[k] < 0.02; ++k)
+    flat_p = std::min(flat_p, p.at("d_vertical")[k]);
+  EXPECT_LT(flat_p, -0.005);
+  EXPECT_NEAR(flat_g, flat_p, 0.03 * std::fabs(flat_p));
+  for (const double when : {0.05, 0.1}) {
+    const double descent_g = 0.363 - at_time(g.at("t"), g.at("y"), when);
+    const double descent_p = 0.363 - at_time(p.at("t"), p.at("y"), when);
+    EXPECT_NEAR(descent_g, descent_p, 0.04 * descent_p) << "t = " << when;
+  }
 }
 
 // The slam is an impulse shorter than a quarter period of the shell's n = 2 mode, so the ring

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <numbers>
 
+#include "common/case_loader.hpp"
 #include "common/error.hpp"
 #include "structure_fem/modal.hpp"
 #include "structure_fem/newmark.hpp"
@@ -130,6 +131,33 @@ INSTANTIATE_TEST_SUITE_P(BothFamilies, FreeRing,
                                                                                 : "Plane") +
                                   (rc.E == 1e9 ? "_E1GPa" : "_E0p1GPa");
                          });
+
+// The same ring as plane elements on a mesh Gmsh makes from tests/cases/ring_gmsh.geo (read
+// through Gmsh's API): the reference table's frequencies within 2% (measured +0.18, +0.30 and
+// +0.49% for n = 2, 3, 4) and the three zero modes; the mesh's wetted outline is its outer face,
+// 100 nodes on the circle.
+TEST(FreeRing, PlaneElementsOnAGmshMesh) {
+  const std::string text = R"(name: "ring_gmsh" end_time: 0.01 gravity {}
+structure { solver: "structure_fem"
+  fem { element: PLANE youngs_modulus: 1e9 poisson_ratio: 0.34 density: 7000
+        gmsh { file: "ring_gmsh.geo" } } }
+body { polygon { file: "ring_gmsh.geo" } }
+)";
+  const config::Case c =
+      parse_case(text, std::string(MPSFEM_SOURCE_DIR) + "/tests/cases/ring_gmsh.case");
+  const fem::Model model(c);
+  EXPECT_EQ(model.mesh().quads.size(), 100u);
+  ASSERT_EQ(model.mesh().interface.size(), 100u);
+  for (const int n : model.mesh().interface)
+    EXPECT_NEAR(std::hypot(model.mesh().x[n], model.mesh().y[n]), 0.055, 1e-12);
+  const fem::Modes modes = fem::natural_modes(model, 9);
+  ASSERT_EQ(modes.rigid_body_modes, 3);
+  const double expected[3] = {33.98, 96.12, 184.30};
+  for (int n = 0; n < 3; ++n)
+    for (int k = 0; k < 2; ++k)
+      EXPECT_NEAR(modes.frequencies[3 + 2 * n + k], expected[n], 0.02 * expected[n])
+          << "n = " << n + 2;
+}
 
 TEST(Newmark, UndampedFreeVibrationConservesEnergy) {
   const fem::Model model(cantilever(FemStructure::FRAME, 20, 1));

@@ -2,6 +2,7 @@
 // Reads back the particle snapshots a solver wrote (/snapshots/NNNNNN/<field>, attribute time).
 #include <hdf5.h>
 
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -11,10 +12,12 @@ namespace mpsfem::testing {
 struct Snapshot {
   double time = 0.0;
   std::vector<double> x, y;
-  std::vector<int> kind;
+  std::vector<int> kind;                              // where the file has it (particles)
+  std::map<std::string, std::vector<double>> fields;  // the ones asked for
 };
 
-inline std::vector<Snapshot> read_snapshots(const std::string& path) {
+inline std::vector<Snapshot> read_snapshots(const std::string& path,
+                                            const std::vector<std::string>& fields = {}) {
   const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (file < 0) throw std::runtime_error("cannot open " + path);
   std::vector<std::string> names;
@@ -43,7 +46,8 @@ inline std::vector<Snapshot> read_snapshots(const std::string& path) {
     };
     read("x", H5T_NATIVE_DOUBLE, s.x);
     read("y", H5T_NATIVE_DOUBLE, s.y);
-    read("kind", H5T_NATIVE_INT, s.kind);
+    if (H5Lexists(group, "kind", H5P_DEFAULT) > 0) read("kind", H5T_NATIVE_INT, s.kind);
+    for (const std::string& f : fields) read(f.c_str(), H5T_NATIVE_DOUBLE, s.fields[f]);
     H5Gclose(group);
     snapshots.push_back(std::move(s));
   }
