@@ -11,6 +11,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from render import draw_frame, snapshot, snapshot_times  # noqa: E402  (scripts/render.py, beside this file)
+import wedge  # noqa: E402  (scripts/wedge.py, beside this file)
 
 D = 0.11  # cylinder diameter of the paper's cases
 GATE_TIMES = [0.04, 0.08, 0.12, 0.16, 0.20, 0.24]  # s, the snapshots of the gate's figure
@@ -49,11 +50,11 @@ def case_value(run, field):
     return None
 
 
-def finish(fig, ax, path, xlabel, ylabel):
-    """Labels, legend and a PNG: the same for every figure of the report."""
+def finish(fig, ax, path, xlabel, ylabel, legend="best"):
+    """Labels, legend (where `legend` says) and a PNG: the same for every figure of the report."""
     ax.set_xlabel(xlabel)
     ax.set_ylabel(ylabel)
-    ax.legend(fontsize=7)
+    ax.legend(fontsize=7, loc=legend)
     fig.tight_layout()
     fig.savefig(path, dpi=90)
     plt.close(fig)
@@ -670,6 +671,51 @@ def tank_section(data, tanks, to):
     return lines
 
 
+def wedge_section(data, to):
+    """Wedges at constant speed against the similarity solution (scripts/wedge.py): the pressure
+    along the flanks in similarity coordinates, averaged over each run's second half, and at two
+    instants of the finest run; the table of Cf, Cp_max and its height."""
+    runs = {n: r for n, r in data.items()
+            if wedge.is_wedge(r) and os.path.exists(os.path.join(r, "surface.h5"))}
+    if not runs:
+        return []
+    ref = wedge.reference()
+    lines = ["## Wedge entry at constant speed", ""]
+    for deg in sorted({round(math.degrees(wedge.geometry(r)[0])) for r in runs.values()}):
+        group = {n: r for n, r in runs.items() if round(math.degrees(wedge.geometry(r)[0])) == deg}
+        beta = math.radians(deg)
+        fig, ax = plt.subplots(figsize=(6, 4))
+        for n, r in sorted(group.items(), key=lambda kv: -wedge.geometry(kv[1])[5]):
+            d = wedge.distribution(r)
+            ax.plot([c for _, c in d], [z for z, _ in d], lw=1.2, label=f"{n}, second half")
+        finest = min(group.values(), key=lambda r: wedge.geometry(r)[5])
+        end = wedge.surface_snapshots(finest)[-1][0]
+        for t in (0.5 * end, end):
+            d = wedge.distribution(finest, [t])
+            ax.plot([c for _, c in d], [z for z, _ in d], lw=0.6, alpha=0.6,
+                    label=f"finest, one snapshot at V t = {1e3 * wedge.geometry(finest)[3] * t:.0f} mm")
+        zs = [-1 + i / 100 for i in range(0, 200)]
+        wag = [(wedge.wagner_cp(z, beta), z) for z in zs if not math.isnan(wedge.wagner_cp(z, beta))]
+        ax.plot([c for c, _ in wag], [z for _, z in wag], "k:", label="Wagner (first order)")
+        if deg in ref:
+            ax.plot([ref[deg][0]], [ref[deg][1]], "k*", ms=10, label="Zhao & Faltinsen peak")
+        ax.set_xlim(0, 1.6 * ref.get(deg, (10,))[0])
+        ax.set_ylim(-1, 1)
+        name = f"wedge_{deg}deg_pressure.png"
+        finish(fig, ax, os.path.join(to, name), "Cp = p / (0.5 rho V^2)", "z / (V t)", "lower right")
+        lines += [f"![wedge {deg} deg pressure]({name})", ""]
+    lines += wedge.wedge_table(runs) + [""]
+    return lines
+
+
+def elastic_wedge_section(data, to):
+    """The hydroelastic wedge after Scolan (2004) against the published series (scripts/wedge.py)."""
+    runs = {n: r for n, r in data.items() if wedge.is_elastic_wedge(r)}
+    if not runs:
+        return []
+    return ["## Elastic wedge at 30 m/s (Scolan 2004)", ""] + wedge.elastic_figures(runs, to, plt, finish)
+
+
 def main(argv):
     to = None
     if "--to" in argv:
@@ -686,7 +732,7 @@ def main(argv):
 
     entry = {n: series(os.path.join(r, "structure_series.csv")) for n, r in data.items()
              if os.path.exists(os.path.join(r, "structure_series.csv"))}
-    entry = {n: s for n, s in entry.items() if "penetration" in s}
+    entry = {n: s for n, s in entry.items() if "penetration" in s and not wedge.is_wedge(data[n])}
     if entry:
         fig, ax = plt.subplots(figsize=(6, 4))
         for n, s in entry.items():
@@ -725,6 +771,8 @@ def main(argv):
                          + ", ".join(f"{c:.2f}" for c in at) + f" | {s['penetration'][-1]:.4f} |")
         lines.append("")
 
+    lines += wedge_section(data, to)
+    lines += elastic_wedge_section(data, to)
     lines += water_entry_section(data, entry, to)
     lines += resolution_section(data, entry, to)
     lines += step_section(data, entry, to)
