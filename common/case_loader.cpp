@@ -687,6 +687,8 @@ config::Case parse_case(const std::string& text, const std::string& path) {
     if (cfg.has_body() && cfg.body().has_polygon() && cfg.body().polygon().file() == named)
       cfg.mutable_body()->mutable_polygon()->set_file(g->file());
   }
+  if (cfg.coupling().has_keys())
+    cfg.mutable_coupling()->set_keys(beside_case(path, cfg.coupling().keys()));
   for (int i = 0; i < cfg.fluid().obstacle_outlines_size(); ++i)
     resolve_polygon(c, c.element(c.child(root, "fluid", true), "obstacle_outlines", i), path,
                     spacing, *cfg.mutable_fluid()->mutable_obstacle_outlines(i));

@@ -7,6 +7,8 @@
 #include <exception>
 #include <filesystem>
 
+#include "case.pb.h"
+#include "common/address.hpp"
 #include "common/error.hpp"
 #include "common/interrupt.hpp"
 #include "common/output_space.hpp"
@@ -16,13 +18,14 @@ namespace mpsfem {
 namespace {
 
 void print_help(const ProgramInfo& info) {
-  std::printf("%s: %s\n\nusage: %s --case FILE [--output DIR] [--endpoint URI]", info.name,
-              info.summary, info.name);
+  std::printf("%s: %s\n\nusage: %s --case FILE [--output DIR] [--endpoint URI] [--keys DIR]",
+              info.name, info.summary, info.name);
   for (const auto& [flag, help] : info.extra_options) std::printf(" [%s]", flag.c_str());
   std::printf(
       "\n\n  --case FILE      case file (text-format Protocol Buffers, schema proto/case.proto)\n"
       "  --output DIR     folder for results (created if missing; default .)\n"
       "  --endpoint URI   coupler endpoint, overriding coupling.endpoint\n"
+      "  --keys DIR       folder of the run's CURVE keys, overriding coupling.keys\n"
       "  --restart DIR    resume from the checkpoints in DIR (with --restart-step K)\n");
   for (const auto& [flag, help] : info.extra_options)
     std::printf("  %-16s %s\n", flag.c_str(), help.c_str());
@@ -53,6 +56,8 @@ CommandLine parse_command_line(int argc, char** argv, const ProgramInfo& info) {
       cl.output_dir = value;
     else if (flag == "--endpoint")
       cl.endpoint = value;
+    else if (flag == "--keys")
+      cl.key_dir = value;
     else if (flag == "--restart")
       cl.restart_dir = value;
     else if (flag == "--restart-step")
@@ -70,6 +75,11 @@ CommandLine parse_command_line(int argc, char** argv, const ProgramInfo& info) {
   if (ec) throw UserError("cannot create output folder " + cl.output_dir + ": " + ec.message());
   reserve_log_space();
   return cl;
+}
+
+Address coupling_address(const CommandLine& cl, const config::Coupling& coupling) {
+  return {cl.endpoint.empty() ? coupling.endpoint() : cl.endpoint,
+          cl.key_dir.empty() ? coupling.keys() : cl.key_dir};
 }
 
 int run_main(const char* name, int (*body)(int, char**), int argc, char** argv) {

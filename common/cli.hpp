@@ -10,6 +10,7 @@ struct CommandLine {
   std::string case_file;
   std::string output_dir = ".";
   std::string endpoint;                      // overrides coupling.endpoint when set
+  std::string key_dir;                       // overrides coupling.keys when set
   std::string restart_dir;                   // --restart DIR: resume from its checkpoints
   long restart_step = -1;                    // --restart-step K: which ones
   std::map<std::string, std::string> extra;  // program-specific "--name value" options

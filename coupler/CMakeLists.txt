@@ -1,4 +1,5 @@
-add_library(mpsfem_transport STATIC transport/link.cpp transport/session.cpp)
+add_library(mpsfem_transport STATIC transport/link.cpp transport/session.cpp
+                                    transport/keys.cpp transport/gatekeeper.cpp)
 target_include_directories(mpsfem_transport PUBLIC ${CPPZMQ_INCLUDE_DIR})
 target_link_libraries(mpsfem_transport PUBLIC mpsfem_common PkgConfig::ZMQ)
 

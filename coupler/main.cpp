@@ -16,6 +16,7 @@
 #include "common/interrupt.hpp"
 #include "common/shapes.hpp"
 #include "coupler/scheme/coupling_scheme.hpp"
+#include "coupler/transport/keys.hpp"
 
 namespace {
 
@@ -94,12 +95,19 @@ std::int64_t max_message_bytes(const mpsfem::config::Case& cfg) {
 
 int coupler_main(int argc, char** argv) {
   using namespace mpsfem;
+  // Needs no case: scripts/run and users of several machines make a run's keys with it.
+  if (argc == 3 && std::strcmp(argv[1], "--make-keys") == 0) {
+    transport::make_keys(argv[2]);
+    return 0;
+  }
   const CommandLine cl = parse_command_line(
       argc, argv,
       {"coupler",
        "CSS coupling daemon with KFBI mapping between fluid and structure",
        {{"--print participants|end_time",
          "print the solver executables the case names, or its end time in seconds, then exit"},
+        {"--make-keys DIR",
+         "alone: make the run's CURVE key pairs (coupler, fluid, structure) in DIR, then exit"},
         {"--newest-restart DIR",
          "print the newest step of DIR whose restart files are complete and valid, then exit"}}});
   const config::Case cfg = load_case(cl.case_file);
@@ -123,18 +131,18 @@ int coupler_main(int argc, char** argv) {
   }
   if (!cfg.has_fluid() || !cfg.has_structure())
     throw UserError(cl.case_file + ": the coupler needs a fluid and a structure section");
-  const std::string endpoint = cl.endpoint.empty() ? cfg.coupling().endpoint() : cl.endpoint;
+  const Address address = coupling_address(cl, cfg.coupling());
   const config::Coupling& k = cfg.coupling();
   Verdict verdict(cl.output_dir);
   zmq::context_t context(1);
-  transport::Hub hub(context, endpoint, max_message_bytes(cfg));
+  transport::Hub hub(context, address, max_message_bytes(cfg));
   transport::Session session(
       hub, {k.heartbeat_interval(), k.participant_timeout(), k.connect_timeout()});
   try {
     session.accept();
     std::fprintf(stderr, "coupler: %s and %s joined on %s\n",
                  session.hello(wire::FLUID).solver_name().c_str(),
-                 session.hello(wire::STRUCTURE).solver_name().c_str(), endpoint.c_str());
+                 session.hello(wire::STRUCTURE).solver_name().c_str(), address.endpoint.c_str());
     const auto scheme = scheme::make_scheme(cfg, session, cl.output_dir);
     if (cl.restart_dir.empty()) {
       scheme->run();

@@ -134,7 +134,7 @@ int fluid_main(int argc, char** argv) {
   if (cfg.has_structure()) {
     const config::Coupling& k = cfg.coupling();
     participant.emplace(
-        adapter::Role::Fluid, "fluid_mps", cl.endpoint.empty() ? k.endpoint() : cl.endpoint,
+        adapter::Role::Fluid, "fluid_mps", coupling_address(cl, k),
         transport::Timing{k.heartbeat_interval(), k.participant_timeout(), k.connect_timeout()});
   }
   CoupledFluid coupled(solver, output, step_output);

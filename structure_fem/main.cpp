@@ -391,7 +391,7 @@ int fem_main(int argc, char** argv) {
 
   const config::Coupling& k = cfg.coupling();
   adapter::Participant participant(
-      adapter::Role::Structure, "structure_fem", cl.endpoint.empty() ? k.endpoint() : cl.endpoint,
+      adapter::Role::Structure, "structure_fem", coupling_address(cl, k),
       {k.heartbeat_interval(), k.participant_timeout(), k.connect_timeout()});
   CoupledStructure coupled(cfg, model, newmark, frame, recorder, snapshots);
   try {  // a failure in setting up is this solver's failure too: the coupler is told

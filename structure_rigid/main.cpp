@@ -155,7 +155,7 @@ int rigid_main(int argc, char** argv) {
   rigid::RigidBody body(cfg);
   const config::Coupling& k = cfg.coupling();
   adapter::Participant participant(
-      adapter::Role::Structure, "structure_rigid", cl.endpoint.empty() ? k.endpoint() : cl.endpoint,
+      adapter::Role::Structure, "structure_rigid", coupling_address(cl, k),
       {k.heartbeat_interval(), k.participant_timeout(), k.connect_timeout()});
   try {  // a failure in setting up is this solver's failure too: the coupler is told
     const TankMotion tank(cfg);

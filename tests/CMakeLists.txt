@@ -71,6 +71,8 @@ mpsfem_test(test_implicit_coupling LABEL integration SOURCES integration/test_im
             LAUNCHES ${MPSFEM_PROCESSES})
 mpsfem_test(test_executables LABEL integration SOURCES integration/test_executables.cpp
             LAUNCHES ${MPSFEM_PROCESSES})
+mpsfem_test(test_security LABEL integration SOURCES integration/test_security.cpp
+            LAUNCHES ${MPSFEM_PROCESSES})
 mpsfem_script_test(run_script_reports_failed_process run_script_fault.sh integration)
 mpsfem_script_test(run_script_stops_cleanly_on_sigterm run_script_interrupt.sh integration)
 mpsfem_script_test(run_script_finds_cases_and_solvers run_script_lookup.sh integration)

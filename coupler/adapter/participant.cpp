@@ -54,12 +54,12 @@ const char* phase_name(Phase p) {
 }  // namespace
 
 struct Participant::Impl {
-  Impl(Role r, std::string name, const std::string& endpoint, transport::Timing t)
+  Impl(Role r, std::string name, const Address& address, transport::Timing t)
       : role(r == Role::Fluid ? wire::FLUID : wire::STRUCTURE),
         name(std::move(name)),
         timing(t),
         context(1),
-        link(context, endpoint) {}
+        link(context, address, transport::role_name(role)) {}
 
   ~Impl() {
     running = false;
@@ -168,9 +168,9 @@ void Participant::Impl::check_iteration(const char* what, unsigned long for_step
                     std::to_string(iteration));
 }
 
-Participant::Participant(Role role, std::string solver_name, const std::string& endpoint,
+Participant::Participant(Role role, std::string solver_name, const Address& address,
                          transport::Timing timing)
-    : impl_(std::make_unique<Impl>(role, std::move(solver_name), endpoint, timing)) {}
+    : impl_(std::make_unique<Impl>(role, std::move(solver_name), address, timing)) {}
 
 Participant::~Participant() = default;
 

@@ -3,7 +3,7 @@
 // preCICE's Participant, it speaks in plain arrays and hides the transport (ZeroMQ) and the
 // wire format (Protocol Buffers):
 //
-//   Participant p(Role::Fluid, "my_solver", endpoint, timing);
+//   Participant p(Role::Fluid, "my_solver", {endpoint, key_dir}, timing);
 //   p.initialize(interface);                 // hello; returns once the coupler welcomes us
 //   while (true) {
 //     Decision d = p.negotiate(my_dt_max);   // Eq. 23 / subcycling, decided by the coupler
@@ -27,6 +27,7 @@
 #include <span>
 #include <string>
 
+#include "common/address.hpp"
 #include "coupler/transport/timing.hpp"
 
 namespace mpsfem::adapter {
@@ -68,7 +69,9 @@ struct Load {
 
 class Participant {
  public:
-  Participant(Role role, std::string solver_name, const std::string& endpoint,
+  // With a key folder the link is CURVE-authenticated: this role's pair and the coupler's
+  // public key are read from it (docs/protocol.md, "Security").
+  Participant(Role role, std::string solver_name, const Address& address,
               transport::Timing timing);
   ~Participant();
   Participant(const Participant&) = delete;

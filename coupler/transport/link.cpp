@@ -9,6 +9,8 @@
 #include <cstring>
 
 #include "common/error.hpp"
+#include "coupler/transport/gatekeeper.hpp"
+#include "coupler/transport/keys.hpp"
 
 namespace mpsfem::transport {
 
@@ -116,14 +118,34 @@ void ensure_ipc_free(const std::string& endpoint) {
   if (listening) throw UserError("endpoint " + endpoint + " is already in use by another process");
 }
 
+// Anyone who can reach a tcp port could otherwise join as a participant and supply the loads.
+void require_keys_for_tcp(const Address& address) {
+  if (address.endpoint.rfind("tcp://", 0) == 0 && address.key_dir.empty())
+    throw UserError("endpoint " + address.endpoint +
+                    " is tcp: it needs the run's CURVE keys (--keys DIR or coupling.keys; "
+                    "scripts/run makes them)");
+}
+
 }  // namespace
 
-Hub::Hub(zmq::context_t& context, const std::string& endpoint, std::int64_t max_message_bytes)
+Hub::Hub(zmq::context_t& context, const Address& address, std::int64_t max_message_bytes)
     : socket_(context, zmq::socket_type::router) {
+  const std::string& endpoint = address.endpoint;
+  require_keys_for_tcp(address);
   socket_.set(zmq::sockopt::linger, kLingerMs);
   unbounded_queues(socket_);
   socket_.set(zmq::sockopt::maxmsgsize, std::min(max_message_bytes, kMaxMessageBytes));
   socket_.set(zmq::sockopt::router_mandatory, true);
+  if (!address.key_dir.empty()) {
+    const KeyPair own = read_key_pair(address.key_dir, "coupler");
+    std::map<std::string, std::string> admitted;
+    for (const char* holder : {"fluid", "structure"})
+      admitted[read_public_key(address.key_dir, holder)] = holder;
+    gatekeeper_ = std::make_unique<Gatekeeper>(context, socket_, std::move(admitted));
+    socket_.set(zmq::sockopt::curve_server, true);
+    socket_.set(zmq::sockopt::curve_secretkey, own.secret_key);
+    socket_.set(zmq::sockopt::zap_domain, "mpsfem");
+  }
   if (endpoint.rfind("ipc://", 0) == 0) ensure_ipc_free(endpoint);
   try {
     socket_.bind(endpoint);
@@ -145,6 +167,8 @@ bool Hub::send(const std::string& peer, const wire::Envelope& env) {
   }
 }
 
+Hub::~Hub() = default;
+
 bool Hub::receive(std::string& peer, wire::Envelope& env, bool& malformed,
                   std::chrono::milliseconds timeout) {
   if (!readable(socket_, timeout)) return false;
@@ -161,15 +185,26 @@ bool Hub::receive(std::string& peer, wire::Envelope& env, bool& malformed,
       malformed = true;
     }
     malformed = malformed || !Codec::decode(frame, env);
+    // The holder the gatekeeper named for this connection's key; absent without CURVE.
+    const char* holder = secure() ? zmq_msg_gets(frame.handle(), "User-Id") : nullptr;
+    key_holder_ = holder != nullptr ? holder : "";
   }
   return true;
 }
 
-Link::Link(zmq::context_t& context, const std::string& endpoint)
+Link::Link(zmq::context_t& context, const Address& address, const std::string& holder)
     : socket_(context, zmq::socket_type::dealer) {
+  const std::string& endpoint = address.endpoint;
+  require_keys_for_tcp(address);
   socket_.set(zmq::sockopt::linger, kLingerMs);
   unbounded_queues(socket_);
   socket_.set(zmq::sockopt::maxmsgsize, kMaxMessageBytes);
+  if (!address.key_dir.empty()) {
+    const KeyPair own = read_key_pair(address.key_dir, holder);
+    socket_.set(zmq::sockopt::curve_serverkey, read_public_key(address.key_dir, "coupler"));
+    socket_.set(zmq::sockopt::curve_publickey, own.public_key);
+    socket_.set(zmq::sockopt::curve_secretkey, own.secret_key);
+  }
   try {
     socket_.connect(endpoint);
   } catch (const zmq::error_t& e) {

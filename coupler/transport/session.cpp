@@ -82,6 +82,13 @@ void Session::route(const std::string& identity, wire::Envelope& env, bool malfo
     refuse(identity, wire::Error::UNEXPECTED_MESSAGE, "hello names no role (fluid or structure)");
     return;
   }
+  // A key admits its holder's role only: the structure's key cannot supply the fluid.
+  if (hub_.secure() && hub_.key_holder() != role_name(role)) {
+    refuse(identity, wire::Error::UNEXPECTED_MESSAGE,
+           std::string("the ") + hub_.key_holder() + " key cannot join as the " + role_name(role) +
+               "; " + env.hello().solver_name() + " refused");
+    return;
+  }
   Peer& p = peer(role);
   if (p.joined) {
     refuse(identity, wire::Error::DUPLICATE_ROLE,

@@ -78,8 +78,8 @@ TEST(Protocol, SignalsDuringSendsAndReceivesLoseNoFrame) {
   const std::string dir = ::testing::TempDir() + "/signals_" + std::to_string(::getpid());
   std::filesystem::create_directories(dir);
   zmq::context_t context;
-  transport::Hub hub(context, "ipc://" + dir + "/s.sock");
-  transport::Link link(context, "ipc://" + dir + "/s.sock");
+  transport::Hub hub(context, {"ipc://" + dir + "/s.sock"});
+  transport::Link link(context, {"ipc://" + dir + "/s.sock"}, "fluid");
   wire::Envelope env;
   env.set_protocol_version(transport::kProtocolVersion);
   env.mutable_heartbeat();
@@ -217,7 +217,7 @@ class CouplerWithFastHeartbeats : public CouplerUnderTest {
 };
 
 TEST_F(CouplerUnderTest, WrongProtocolVersionIsRefused) {
-  transport::Link link(ctx_, endpoint_);
+  transport::Link link(ctx_, {endpoint_}, "fluid");
   link.send(hello(wire::FLUID, 99));
   const wire::Envelope e = next(link);
   ASSERT_TRUE(e.has_error());
@@ -229,7 +229,7 @@ TEST_F(CouplerUnderTest, WrongProtocolVersionIsRefused) {
 // coupler speaks 2.
 TEST_F(CouplerUnderTest, VersionOneParticipantIsToldBothVersions) {
   ASSERT_EQ(transport::kProtocolVersion, 2u);
-  transport::Link link(ctx_, endpoint_);
+  transport::Link link(ctx_, {endpoint_}, "fluid");
   link.send(hello(wire::STRUCTURE, 1));
   const wire::Envelope e = next(link);
   ASSERT_TRUE(e.has_error());
@@ -240,7 +240,7 @@ TEST_F(CouplerUnderTest, VersionOneParticipantIsToldBothVersions) {
 }
 
 TEST_F(CouplerUnderTest, SecondParticipantWithTheSameRoleIsRefused) {
-  transport::Link first(ctx_, endpoint_), second(ctx_, endpoint_);
+  transport::Link first(ctx_, {endpoint_}, "fluid"), second(ctx_, {endpoint_}, "fluid");
   first.send(hello(wire::FLUID));
   // The coupler sends heartbeats to joined participants only: the first one has joined.
   wire::Envelope beat;
@@ -255,7 +255,7 @@ TEST_F(CouplerUnderTest, SecondParticipantWithTheSameRoleIsRefused) {
 }
 
 TEST_F(CouplerUnderTest, MessageOfTheWrongTypeStopsTheRunNamingTheSender) {
-  transport::Link fluid(ctx_, endpoint_), structure(ctx_, endpoint_);
+  transport::Link fluid(ctx_, {endpoint_}, "fluid"), structure(ctx_, {endpoint_}, "structure");
   ASSERT_NO_FATAL_FAILURE(join(fluid, structure));
   wire::Envelope wrong;
   wrong.set_protocol_version(transport::kProtocolVersion);
@@ -271,7 +271,7 @@ TEST_F(CouplerUnderTest, MessageOfTheWrongTypeStopsTheRunNamingTheSender) {
 }
 
 TEST_F(CouplerUnderTest, ArrayOfTheWrongLengthStopsTheRun) {
-  transport::Link fluid(ctx_, endpoint_), structure(ctx_, endpoint_);
+  transport::Link fluid(ctx_, {endpoint_}, "fluid"), structure(ctx_, {endpoint_}, "structure");
   ASSERT_NO_FATAL_FAILURE(join(fluid, structure));
   const wire::Envelope p = proposal(1e-4);
   fluid.send(p);
@@ -307,7 +307,7 @@ TEST_F(CouplerUnderTest, EndpointAlreadyInUseIsRefused) {
 // coupler's send of it failed silently once the queue was full, and both sides then waited
 // for each other, heartbeats flowing, forever.
 TEST_F(CouplerWithFastHeartbeats, DecisionReachesAParticipantThatReadNothingForSeconds) {
-  transport::Link fluid(ctx_, endpoint_), structure(ctx_, endpoint_);
+  transport::Link fluid(ctx_, {endpoint_}, "fluid"), structure(ctx_, {endpoint_}, "structure");
   ASSERT_NO_FATAL_FAILURE(join(fluid, structure));
   const wire::Envelope p = proposal(1e-4);
   fluid.send(p);

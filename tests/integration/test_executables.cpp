@@ -136,14 +136,19 @@ TEST_F(Executables, StructureFemStaticAndTransientCantilever) {
             0);
 }
 
-// The held cylinder of standin_held over tcp on the loopback: the same bits as over ipc.
+// The held cylinder of standin_held over tcp on the loopback, with the run's CURVE keys: the
+// same bits as over ipc; and tcp without keys is refused by every process, before it listens or
+// connects.
 TEST_F(Executables, CoupledRunOverTcpGivesTheSameResultsAsIpc) {
   const std::string file = kCases + "standin_held.case";
+  const std::string keys = dir_ + "/keys";
+  ASSERT_EQ(start("coupler", {"--make-keys", keys}, "make_keys.log")->wait(10), 0);
   auto run = [&](const std::string& endpoint, const std::string& out) {
     std::filesystem::create_directories(out);
     std::vector<std::unique_ptr<Process>> ps;
     for (const std::string exe : {"coupler", "hydrostatic_fluid", "structure_rigid"})
-      ps.push_back(start(exe, {"--case", file, "--output", out, "--endpoint", endpoint},
+      ps.push_back(start(exe,
+                         {"--case", file, "--output", out, "--endpoint", endpoint, "--keys", keys},
                          std::filesystem::path(out).filename().string() + "_" + exe + ".log"));
     for (auto& p : ps) EXPECT_EQ(p->wait(60), 0) << p->log();
     std::ifstream in(out + "/structure_series.csv");
@@ -156,6 +161,13 @@ TEST_F(Executables, CoupledRunOverTcpGivesTheSameResultsAsIpc) {
   const std::string ipc = run("ipc://" + dir_ + "/c.sock", dir_ + "/ipc");
   EXPECT_GT(std::count(tcp.begin(), tcp.end(), '\n'), 10);
   EXPECT_EQ(tcp, ipc);
+  for (const std::string exe : {"coupler", "structure_rigid"}) {
+    auto p = start(exe, {"--case", file, "--output", dir_, "--endpoint", "tcp://127.0.0.1:1"},
+                   exe + "_no_keys.log");
+    EXPECT_EQ(p->wait(10), 1);
+    EXPECT_NE(p->log().find("is tcp: it needs the run's CURVE keys"), std::string::npos)
+        << p->log();
+  }
 }
 
 TEST_F(Executables, ConnectTimeoutIsAClearErrorOnBothSides) {
@@ -219,7 +231,7 @@ TEST_F(Executables, OversizedHelloIsCutOffAndTheRunGoesOn) {
   auto* positions = big.mutable_hello()->mutable_interface()->mutable_positions();
   positions->Resize(20 << 17, 0.5);  // 2.6 M doubles: 20 MiB
   zmq::context_t ctx(1);
-  mpsfem::transport::Link stranger(ctx, "ipc://" + r.out + "/coupler.sock");
+  mpsfem::transport::Link stranger(ctx, {"ipc://" + r.out + "/coupler.sock"}, "fluid");
   const auto rows = [&] {
     const auto c = read_csv(r.out + "/coupler_series.csv");
     const auto t = c.find("t");

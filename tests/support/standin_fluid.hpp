@@ -66,7 +66,7 @@ int run_standin(const CommandLine& cl, const config::Case& cfg, const char* name
   }
   const config::Coupling& k = cfg.coupling();
   adapter::Participant p(adapter::Role::Fluid, name,
-                         cl.endpoint.empty() ? k.endpoint() : cl.endpoint,
+                         coupling_address(cl, k),
                          {k.heartbeat_interval(), k.participant_timeout(), k.connect_timeout()});
   StandinFluid<Law> fluid(cfg, p, law, x0, normals);
   try {
