@@ -121,8 +121,13 @@ int coupler_main(int argc, char** argv) {
       std::printf("%.17g\n", cfg.end_time());
       return 0;
     }
+    if (what == "endpoint" || what == "keys") {
+      const config::Coupling& k = cfg.coupling();
+      std::printf("%s\n", (what == "endpoint" ? k.endpoint() : k.keys()).c_str());
+      return 0;
+    }
     if (what != "participants")
-      throw UserError("--print takes 'participants' or 'end_time', not '" + what + "'");
+      throw UserError("--print takes participants, end_time, endpoint or keys, not '" + what + "'");
     const std::string fluid = cfg.has_fluid() ? cfg.fluid().solver() : "";
     const std::string structure = cfg.has_structure() ? cfg.structure().solver() : "";
     std::printf("%s%s%s\n", fluid.c_str(), fluid.empty() || structure.empty() ? "" : " ",

@@ -1,6 +1,7 @@
 #include "coupler/transport/keys.hpp"
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 #include <zmq.h>
@@ -52,6 +53,17 @@ std::string read_key(const std::string& path) {
 void make_keys(const std::string& dir) {
   if (::mkdir(dir.c_str(), 0700) != 0 && errno != EEXIST)
     throw UserError(dir + ": cannot make the key folder: " + std::strerror(errno));
+  // The three parts of a run may start at once on one folder: one makes the keys, the others
+  // wait and find them, so that no holder ends with the public key of one pair and the secret
+  // of another.
+  const std::string lock_path = dir + "/.lock";
+  const int lock = ::open(lock_path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0600);
+  if (lock < 0 || ::flock(lock, LOCK_EX) != 0)
+    throw UserError(lock_path + ": cannot lock the key folder: " + std::strerror(errno));
+  struct Unlock {
+    int fd;
+    ~Unlock() { ::close(fd); }
+  } unlock{lock};
   for (const char* name : kKeyHolders) {
     const std::string secret = key_file(dir, name, "secret");
     if (::access(secret.c_str(), F_OK) == 0) continue;
