@@ -2,10 +2,13 @@
 
 #include <google/protobuf/io/tokenizer.h>
 #include <google/protobuf/text_format.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <array>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <limits>
 #include <numbers>
@@ -652,8 +655,24 @@ void check_roles(const Checker& c, const Section& root, const config::Case& cfg)
 }  // namespace
 
 config::Case load_case(const std::string& path) {
+  // Looked at before it is opened: opening a FIFO blocks until a writer comes, and a device
+  // (/dev/zero) reads without end.
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0)
+    throw UserError(shortened(path) + ": cannot open case file: " + std::strerror(errno));
+  if (!S_ISREG(st.st_mode))
+    throw UserError(shortened(path) + ": not a regular file (" +
+                    (S_ISDIR(st.st_mode)    ? "a folder"
+                     : S_ISFIFO(st.st_mode) ? "a FIFO"
+                     : S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode) ? "a device"
+                                                                  : "a socket") +
+                    "); a case is a text file");
+  if (st.st_size > kMaxCaseBytes)
+    throw UserError(shortened(path) + ": " + std::to_string(st.st_size) +
+                    " bytes, larger than a case file can be (" + std::to_string(kMaxCaseBytes) +
+                    " bytes)");
   std::ifstream in(path);
-  if (!in) throw UserError(path + ": cannot open case file");
+  if (!in) throw UserError(shortened(path) + ": cannot open case file: " + std::strerror(errno));
   std::stringstream text;
   text << in.rdbuf();
   return parse_case(text.str(), path);

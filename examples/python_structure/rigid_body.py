@@ -9,12 +9,17 @@ gravity, the case's fixed degrees of freedom, and Newmark's average acceleration
 beta = 1/4, gamma = 1/2). In a moving tank (tank_motion) it solves in the tank's frame, as
 structure_rigid does. It writes OUTPUT/structure_series.csv as structure_rigid does.
 
-  python_structure --case CASE --output DIR [--endpoint ENDPOINT]
+  python_structure --case CASE --output DIR [--endpoint ENDPOINT] [--keys DIR]
+
+With a key folder (--keys or coupling.keys; a tcp endpoint needs one) the link is CURVE-
+authenticated and encrypted: structure.public and structure.secret are this side's pair,
+coupler.public the coupler's key (docs/protocol.md, "Security").
 """
 import argparse
 import math
 import os
 import signal
+import stat
 import sys
 import time
 
@@ -177,10 +182,17 @@ class CouplerLink:
     """The DEALER socket to the coupler: one Envelope a frame, heartbeats while waiting, and the
     coupler's silence or error as a failure."""
 
-    def __init__(self, endpoint, timing):
+    def __init__(self, endpoint, timing, keys):
         self.heartbeat, self.timeout, self.connect_timeout = timing
         self.socket = zmq.Context.instance().socket(zmq.DEALER)
         self.socket.setsockopt(zmq.LINGER, 2000)
+        if keys:
+            self.socket.curve_serverkey = read_key(keys, "coupler.public")
+            self.socket.curve_publickey = read_key(keys, "structure.public")
+            self.socket.curve_secretkey = read_key(keys, "structure.secret")
+        elif endpoint.startswith("tcp://"):
+            raise ValueError(f"endpoint {endpoint} is tcp: it needs the run's CURVE keys "
+                             "(--keys DIR or coupling.keys)")
         self.socket.connect(endpoint)
         self.waiting = 0.0
 
@@ -214,8 +226,23 @@ class CouplerGone(Exception):
     """The coupler ended the run or fell silent: nobody is left to tell."""
 
 
+def read_key(folder, name):
+    """A Z85 key of the run's key folder, as bytes."""
+    path = os.path.join(folder, name)
+    if name.endswith(".secret") and os.stat(path).st_mode & 0o077:
+        raise ValueError(f"{path}: other users can read this secret key; chmod 600 it")
+    with open(path) as f:
+        key = f.readline().strip()
+    if len(key) != 40:
+        raise ValueError(f"{path}: not a CURVE key (40 characters of Z85 text expected)")
+    return key.encode()
+
+
 def load_case(path):
     cfg = case_pb2.Case()
+    # Looked at first: opening a FIFO would block, a device read without end.
+    if not stat.S_ISREG(os.stat(path).st_mode):
+        raise ValueError(f"{path}: not a regular file; a case is a text file")
     with open(path) as f:
         text_format.Parse(f.read(), cfg)
     if not cfg.structure.HasField("rigid") or not cfg.body.HasField("circle"):
@@ -285,6 +312,7 @@ def main():
     parser.add_argument("--case", required=True)
     parser.add_argument("--output", required=True)
     parser.add_argument("--endpoint")
+    parser.add_argument("--keys")
     parser.add_argument("--restart", help="not supported: this example writes no restart files")
     parser.add_argument("--restart-step")
     args = parser.parse_args()
@@ -296,8 +324,9 @@ def main():
             raise ValueError(f"--restart {args.restart}: {NAME} writes no restart files to resume from")
         cfg = load_case(args.case)
         k = cfg.coupling
+        keys = args.keys or (os.path.join(os.path.dirname(args.case), k.keys) if k.keys else "")
         link = CouplerLink(args.endpoint or k.endpoint,
-                           (k.heartbeat_interval, k.participant_timeout, k.connect_timeout))
+                           (k.heartbeat_interval, k.participant_timeout, k.connect_timeout), keys)
         body = RigidBody(cfg)
         series = Series(os.path.join(args.output, "structure_series.csv"), body.tank)
         started = time.monotonic()

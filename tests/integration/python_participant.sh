@@ -1,16 +1,18 @@
 #!/usr/bin/env bash
 # The Python structure participant (examples/python_structure) against structure_rigid: the same
 # equations, so on the same case and fluid the body's series agree to rounding (asserted within
-# 1e-9 of each column's largest magnitude; the CSVs carry 12 digits). Three runs each: the
-# hydrostatic stand-in (where the body also rises at g, v = g t within 1%), the same with the
+# 1e-9 of each column's largest magnitude; the CSVs carry 12 digits). Four runs each: the
+# hydrostatic stand-in (where the body also rises at g, v = g t within 1%), the same over tcp
+# with the run's CURVE keys, the same with the
 # implicit scheme (the Python side's repeats), and fluid_mps's coarse water entry through the
 # slam (to 0.02 s), also in a swayed, heaved and rolled tank.
 . "$(dirname "$0")/script_test.sh" "$1"
-pair() {  # pair NAME CASE: runs CASE with structure_rigid and with python_structure
+pair() {  # pair NAME CASE [ARGS...]: runs CASE with structure_rigid and with python_structure
   local name=$1 case=$2
+  shift 2
   for solver in structure_rigid python_structure; do
     sed "s/solver: \"structure_rigid\"/solver: \"$solver\"/" "$case" >"$work/$name.$solver.case"
-    "$root/scripts/run" "$work/$name.$solver.case" --output "$work/$name.$solver" --no-build \
+    "$root/scripts/run" "$work/$name.$solver.case" --output "$work/$name.$solver" --no-build "$@" \
       >"$work/$name.$solver.txt" 2>&1 || { cat "$work/$name.$solver.txt"; fail "$name with $solver failed"; }
   done
   grep -q "python_structure: profile: " "$work/$name.python_structure.txt" || fail "$name: no profile line of the Python participant"
@@ -32,6 +34,8 @@ if sys.argv[3].startswith("archimedes"):  # net force m g upward, to the surface
 PY
 }
 pair archimedes "$root/cases/archimedes_standin.case"
+# Over tcp, where scripts/run gives every process the run's CURVE keys (pyzmq's CURVE here).
+pair archimedes_tcp "$root/cases/archimedes_standin.case" --endpoint "tcp://127.0.0.1:$((20000 + $$ % 20000))"
 sed 's/^coupling { max_dt: 0.0005 }/coupling { max_dt: 0.0005 scheme: IMPLICIT }/' \
   "$root/cases/archimedes_standin.case" >"$work/implicit.case"
 grep -q "scheme: IMPLICIT" "$work/implicit.case" || fail "the implicit case was not made"
