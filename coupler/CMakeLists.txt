@@ -1,5 +1,6 @@
 add_library(mpsfem_transport STATIC transport/link.cpp transport/session.cpp
-                                    transport/keys.cpp transport/gatekeeper.cpp)
+                                    transport/keys.cpp transport/gatekeeper.cpp
+                                    transport/finite.cpp)
 target_include_directories(mpsfem_transport PUBLIC ${CPPZMQ_INCLUDE_DIR})
 target_link_libraries(mpsfem_transport PUBLIC mpsfem_common PkgConfig::ZMQ)
 

@@ -5,6 +5,7 @@
 
 #include "common/clock.hpp"
 #include "common/interrupt.hpp"
+#include "coupler/transport/finite.hpp"
 
 namespace mpsfem::transport {
 
@@ -45,14 +46,15 @@ void Session::route(const std::string& identity, wire::Envelope& env, bool malfo
     if (env.protocol_version() != kProtocolVersion)
       throw PeerFailure(role, describe(role) + " switched to protocol version " +
                                   std::to_string(env.protocol_version()));
-    if (env.has_error())
-      throw PeerFailure(role, describe(role) + " failed: " + env.error().message());
+    if (env.has_error()) peer_lost(role, describe(role) + " failed: " + env.error().message());
+    if (const std::string bad = first_non_finite(env); !bad.empty())
+      throw PeerFailure(role, describe(role) + " sent a value that is not finite: " + bad);
     if (env.has_shutdown() && closing_) {
       p.done = true;
       return;
     }
     if (env.has_shutdown())
-      throw PeerFailure(role, describe(role) + " shut down: " + env.shutdown().reason());
+      peer_lost(role, describe(role) + " shut down: " + env.shutdown().reason());
     if (!env.has_heartbeat()) p.inbox.push_back(std::move(env));
     return;
   }
@@ -75,6 +77,11 @@ void Session::route(const std::string& identity, wire::Envelope& env, bool malfo
            "participant " + env.hello().solver_name() + " speaks protocol version " +
                std::to_string(env.protocol_version()) + ", the coupler speaks " +
                std::to_string(kProtocolVersion));
+    return;
+  }
+  if (const std::string bad = first_non_finite(env); !bad.empty()) {
+    refuse(identity, wire::Error::UNEXPECTED_MESSAGE,
+           "participant " + env.hello().solver_name() + " sent a value that is not finite: " + bad);
     return;
   }
   const wire::Role role = env.hello().role();
@@ -102,26 +109,49 @@ void Session::route(const std::string& identity, wire::Envelope& env, bool malfo
   p.joined = true;
 }
 
+void Session::check_awake(Clock::time_point since, double asked) {
+  const double gap = seconds_since(since) - asked;
+  if (gap > timing_.participant_timeout - timing_.heartbeat_interval) {
+    stalled_for_ = gap;
+    stalled_at_ = Clock::now();
+  }
+}
+
+void Session::peer_lost(wire::Role role, const std::string& what) const {
+  // A peer that gave up on a stopped coupler leaves within its own patience of the coupler's
+  // return at the latest.
+  if (stalled_for_ > 0.0 &&
+      seconds_since(stalled_at_) < timing_.participant_timeout + timing_.heartbeat_interval)
+    throw UserError("the coupler did not run for " + seconds_text(stalled_for_) +
+                    " (stopped by a signal such as SIGSTOP or Ctrl-Z, or its machine suspended), "
+                    "longer than its participants wait (coupling.participant_timeout " +
+                    seconds_text(timing_.participant_timeout) + "), and " + what);
+  throw PeerFailure(role, what);
+}
+
 void Session::pump() {
   std::string identity;
   wire::Envelope env;
   bool malformed = false;
-  if (hub_.receive(identity, env, malformed, millis(timing_.heartbeat_interval)))
-    route(identity, env, malformed);
+  if (pumped_ != Clock::time_point{}) check_awake(pumped_, 0.0);
+  const Clock::time_point asleep = Clock::now();
+  const bool received = hub_.receive(identity, env, malformed, millis(timing_.heartbeat_interval));
+  check_awake(asleep, timing_.heartbeat_interval);
+  if (received) route(identity, env, malformed);
   heartbeat_.set_protocol_version(kProtocolVersion);
   heartbeat_.mutable_heartbeat();
   for (wire::Role role : {wire::FLUID, wire::STRUCTURE}) {
     Peer& p = peer(role);
     if (!p.joined || p.done) continue;
     if (seconds_since(p.last_seen) > timing_.participant_timeout)
-      throw PeerFailure(role, describe(role) + " has been silent for more than " +
-                                  seconds_text(timing_.participant_timeout));
+      peer_lost(role, describe(role) + " has been silent for more than " +
+                          seconds_text(timing_.participant_timeout));
     if (seconds_since(p.last_sent) >= timing_.heartbeat_interval) {
-      if (!hub_.send(p.identity, heartbeat_))
-        throw PeerFailure(role, describe(role) + " disconnected");
+      if (!hub_.send(p.identity, heartbeat_)) peer_lost(role, describe(role) + " disconnected");
       p.last_sent = Clock::now();
     }
   }
+  pumped_ = Clock::now();
 }
 
 void Session::accept() {
@@ -141,7 +171,7 @@ void Session::accept() {
 void Session::send(wire::Role role, wire::Envelope& env) {
   env.set_protocol_version(kProtocolVersion);
   Peer& p = peer(role);
-  if (!hub_.send(p.identity, env)) throw PeerFailure(role, describe(role) + " disconnected");
+  if (!hub_.send(p.identity, env)) peer_lost(role, describe(role) + " disconnected");
   p.last_sent = Clock::now();
 }
 

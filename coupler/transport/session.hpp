@@ -50,6 +50,13 @@ class Session {
   const Peer& peer(wire::Role role) const { return peers_[role == wire::FLUID ? 0 : 1]; }
   // Receives for up to one heartbeat interval, routing what arrives; checks liveness.
   void pump();
+  // Notes when the coupler's clock moved on by more than the participants' patience allows
+  // beyond `asked` (the wait it asked for) since `since`: the coupler was not running (stopped
+  // by a signal, its machine suspended), and sent no heartbeat meanwhile.
+  void check_awake(Clock::time_point since, double asked);
+  // The peer `role` left or fell silent: its failure, unless it left because the coupler had
+  // stopped, which is then the coupler's failure (UserError).
+  [[noreturn]] void peer_lost(wire::Role role, const std::string& what) const;
   void route(const std::string& identity, wire::Envelope& env, bool malformed);
   void refuse(const std::string& identity, wire::Error::Code code, const std::string& why);
   std::string describe(wire::Role role) const;
@@ -58,6 +65,9 @@ class Session {
   Timing timing_;
   std::array<Peer, 2> peers_;
   wire::Envelope heartbeat_;
+  Clock::time_point pumped_{};  // the end of the last pump(); unset before the first
+  double stalled_for_ = 0.0;    // the coupler's last stop longer than the peers' patience, s
+  Clock::time_point stalled_at_{};
   bool closing_ = false;
 };
 

@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <csignal>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -289,6 +290,47 @@ TEST_F(CouplerUnderTest, ArrayOfTheWrongLengthStopsTheRun) {
             std::string::npos)
       << e.error().message();
   EXPECT_EQ(coupler_->wait(5), 1);
+}
+
+// A structure whose state carries a NaN (a diverged solver, a bug in a participant of another
+// language) is stopped at the coupler, named, before the fluid sees the value: the fluid is
+// told why, and the verdict blames the structure.
+TEST_F(CouplerUnderTest, NonFiniteValueStopsTheRunNamingTheSender) {
+  transport::Link fluid(ctx_, {endpoint_}, "fluid"), structure(ctx_, {endpoint_}, "structure");
+  ASSERT_NO_FATAL_FAILURE(join(fluid, structure));
+  const wire::Envelope p = proposal(1e-4);
+  fluid.send(p);
+  structure.send(p);
+  ASSERT_TRUE(next(fluid).has_dt_decision());
+  ASSERT_TRUE(next(structure).has_dt_decision());
+  wire::Envelope s;
+  s.set_protocol_version(transport::kProtocolVersion);
+  for (double v : {0.0, 0.0, 0.0, std::nan("")}) s.mutable_state()->add_displacement(v);
+  for (int k = 0; k < 4; ++k) s.mutable_state()->add_velocity(0.0);
+  structure.send(s);
+  const wire::Envelope e = next(fluid);
+  ASSERT_TRUE(e.has_error());
+  const std::string why =
+      "structure participant (raw) sent a value that is not finite: state.displacement[3] = nan";
+  EXPECT_NE(e.error().message().find(why), std::string::npos) << e.error().message();
+  EXPECT_EQ(coupler_->wait(5), 1);
+  std::ifstream verdict(dir_ + "/coupler_verdict.txt");
+  const std::string text((std::istreambuf_iterator<char>(verdict)),
+                         std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("failed: raw\nrole: structure\n"), std::string::npos) << text;
+}
+
+TEST_F(CouplerUnderTest, HelloWithANonFiniteValueIsRefused) {
+  transport::Link link(ctx_, {endpoint_}, "fluid");
+  wire::Envelope h = hello(wire::FLUID);
+  h.mutable_hello()->mutable_interface()->set_areas(1, INFINITY);
+  link.send(h);
+  const wire::Envelope e = next(link);
+  ASSERT_TRUE(e.has_error());
+  EXPECT_NE(e.error().message().find("participant raw sent a value that is not finite: "
+                                     "hello.interface.areas[1] = inf"),
+            std::string::npos)
+      << e.error().message();
 }
 
 TEST_F(CouplerUnderTest, EndpointAlreadyInUseIsRefused) {

@@ -255,6 +255,32 @@ TEST_F(Executables, OversizedHelloIsCutOffAndTheRunGoesOn) {
   EXPECT_EQ(r.coupler->log().find("refused"), std::string::npos) << r.coupler->log();
 }
 
+// A coupler stopped (SIGSTOP) past the participants' patience: they leave, blaming its silence;
+// continued, it finds its own wait took far longer than it asked for and names itself, not the
+// participant it then finds gone.
+TEST_F(Executables, StoppedAndContinuedCouplerBlamesItself) {
+  auto r = mpsfem::testing::launch(kCases + "standin_long.case", "hydrostatic_fluid",
+                                   "structure_rigid", "stopped_" + std::to_string(::getpid()));
+  ASSERT_TRUE(mpsfem::testing::joined(r)) << r.coupler->log();
+  r.coupler->kill(SIGSTOP);
+  // Both leave 3 s (coupling.participant_timeout) after the coupler's last word.
+  EXPECT_EQ(r.fluid->wait(10), 1) << r.fluid->log();
+  EXPECT_EQ(r.structure->wait(5), 1) << r.structure->log();
+  EXPECT_NE(r.fluid->log().find("the coupler has been silent"), std::string::npos)
+      << r.fluid->log();
+  r.coupler->kill(SIGCONT);
+  EXPECT_EQ(r.coupler->wait(3), 1) << r.coupler->log();
+  EXPECT_NE(r.coupler->log().find("coupler: error: the coupler did not run for"),
+            std::string::npos)
+      << r.coupler->log();
+  std::ifstream verdict(r.out + "/coupler_verdict.txt");
+  std::stringstream text;
+  text << verdict.rdbuf();
+  EXPECT_NE(text.str().find("status: failed\nfailed: coupler\nrole: coupler\n"),
+            std::string::npos)
+      << text.str();
+}
+
 // The conservative transfer (particle forces lumped to the nodes) keeps the fluid's total force
 // exactly: Archimedes' buoyancy on the held half-submerged cylinder, and no mismatch at all.
 TEST_F(Executables, ConservativeTransferCarriesArchimedesExactly) {
