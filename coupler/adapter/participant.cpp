@@ -83,6 +83,10 @@ struct Participant::Impl {
   std::mutex link_mutex;  // the heartbeat thread and the solver share the socket
   std::atomic<bool> running{true};
   std::thread heartbeat;
+  wire::Envelope beat;
+  Clock::time_point beat_sent{};  // guarded by link_mutex
+  // Sends a heartbeat when one is due; the caller holds link_mutex.
+  void beat_if_due();
   wire::Envelope in, out;
   wire::Welcome welcome;
   std::size_t points = 0;  // interface size, for length checks
@@ -102,19 +106,26 @@ void Participant::Impl::require(const char* call, std::initializer_list<Phase> a
                          " (docs/protocol.md gives the order)");
 }
 
-void Participant::Impl::heartbeat_loop() {
-  wire::Envelope beat;
+void Participant::Impl::beat_if_due() {
+  const Clock::time_point now = Clock::now();
+  if (std::chrono::duration<double>(now - beat_sent).count() < timing.heartbeat_interval) return;
   beat.set_protocol_version(transport::kProtocolVersion);
   beat.mutable_heartbeat();
-  const auto interval = std::chrono::duration<double>(timing.heartbeat_interval);
+  link.send(beat);
+  beat_sent = now;
+}
+
+// While the solver computes. While it waits on the coupler, its receive loop holds the socket
+// nearly all the time and beats itself: a mutex is not fair, and this thread, waiting on it
+// behind a loop that takes it again at once, once went without a turn for 3 s, so that the
+// coupler found a waiting fluid silent.
+void Participant::Impl::heartbeat_loop() {
   while (running) {
     {
       std::lock_guard lock(link_mutex);
-      link.send(beat);
+      beat_if_due();
     }
-    const auto until = Clock::now() + interval;
-    while (running && Clock::now() < until)
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
 }
 
@@ -136,6 +147,7 @@ wire::Envelope& Participant::Impl::receive(wire::Envelope::BodyCase kind, double
     {
       std::lock_guard lock(link_mutex);
       got = link.receive(in, std::chrono::milliseconds(10));
+      beat_if_due();
     }
     if (!got) {
       if (std::chrono::duration<double>(Clock::now() - last).count() > timeout)

@@ -14,6 +14,11 @@ std::string where(std::string path, double value, int index = -1) {
   return path.append(std::isnan(value) ? " = nan" : value > 0 ? " = inf" : " = -inf");
 }
 
+// The one value for which +inf has a meaning: a solver with no step limit of its own.
+bool may_be_infinite(const pb::FieldDescriptor* f) {
+  return f->full_name() == "mpsfem.wire.DtProposal.dt_max";
+}
+
 std::string search(const pb::Message& m, const std::string& prefix) {
   const pb::Reflection* r = m.GetReflection();
   std::vector<const pb::FieldDescriptor*> fields;
@@ -25,7 +30,7 @@ std::string search(const pb::Message& m, const std::string& prefix) {
       const bool is_double = f->cpp_type() == T::CPPTYPE_DOUBLE;
       if (!f->is_repeated()) {
         const double v = is_double ? r->GetDouble(m, f) : r->GetFloat(m, f);
-        if (!std::isfinite(v)) return where(path, v);
+        if (!std::isfinite(v) && !(v > 0 && may_be_infinite(f))) return where(path, v);
         continue;
       }
       const int n = r->FieldSize(m, f);

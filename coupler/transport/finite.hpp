@@ -9,7 +9,8 @@
 namespace mpsfem::transport {
 
 // The first non-finite floating-point value in `message` and its nested messages, as
-// "state.displacement[12] = nan"; empty when all are finite.
+// "state.displacement[12] = nan"; empty when all are finite (a dt proposal's dt_max may be +inf:
+// no limit).
 std::string first_non_finite(const google::protobuf::Message& message);
 
 }  // namespace mpsfem::transport

@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # Faults around scripts/run, on the stand-in chain (coupler + hydrostatic_fluid + structure_rigid):
 # a second run into a busy output folder is refused before it touches anything; a stopped
-# (SIGSTOP) structure, a stopped coupler and a solver that exits at once each end the run with
-# the right process named, within a bounded time, and no process of the run left behind.
+# (SIGSTOP) structure, a stopped coupler (and one continued after the solvers left), a solver
+# that exits at once, a solver killed by SIGKILL and one that exits with an empty log each end
+# the run with the right process named once, within a bounded time, and no process of the run
+# left behind; an unreadable case, a FIFO for a case and an unwritable output folder are each
+# refused in one line.
 set -u
 build=$1
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -65,6 +68,21 @@ stopped structure_rigid
 grep -q "^failed: structure_rigid$" "$work/stopped_structure_rigid/coupler_verdict.txt" || fail "no verdict naming structure_rigid"
 stopped coupler  # its verdict still says running: the solvers' logs say they lost it
 
+# 3b. A coupler stopped until both solvers have left, then continued (SIGCONT): it names itself
+#     in its verdict, and the run names it, not the solver it then finds gone.
+out=$work/continued
+"$root/scripts/run" "$long" --output "$out" --no-build >"$out.txt" 2>&1 &
+run=$!
+wait_joined "$out"
+coupler=$(pgrep -f "coupler --case .* --output $out")
+kill -STOP "$coupler"
+for _ in $(seq 100); do pgrep -f "(hydrostatic_fluid|structure_rigid) --case .* --output $out" >/dev/null || break; sleep 0.1; done
+kill -CONT "$coupler"
+ends_within 15 "$run"
+grep -q "^failed: coupler$" "$out/coupler_verdict.txt" || { cat "$out/coupler_verdict.txt"; fail "the continued coupler's verdict does not name it"; }
+grep -q "FAILED: coupler failed first" "$out.txt" || { cat "$out.txt"; fail "the continued coupler is not named"; }
+echo "ok: a coupler stopped and continued names itself, the run over in $took s"
+
 # 4. A solver that exits at once (here `true`, exit 0) is reported at once, before any timeout.
 sed 's/solver: "hydrostatic_fluid"/solver: "true"/' "$long" >"$work/true.case"
 "$root/scripts/run" "$work/true.case" --output "$work/true" --no-build >"$work/true.txt" 2>&1 &
@@ -75,5 +93,60 @@ grep -q "scripts/run: true exited with 0 before joining the coupler" "$work/true
 grep -q "FAILED: true failed first" "$work/true.txt" || fail "true is not named"
 no_process_left "$work/true" "early exit"
 echo "ok: a solver exiting at once reported, the run over in $took s"
-echo "PASS: busy folder, stopped structure, stopped coupler, early exit"
+# 5. Files the run cannot use, each refused in one line that says why, before anything starts:
+#    a case others cannot read, a case that is a FIFO (which would block the reader), an output
+#    folder the user cannot write. As root, the run is made as user nobody (setpriv).
+as_user() { if [ "$(id -u)" -eq 0 ]; then setpriv --reuid=65534 --regid=65534 --clear-groups "$@"; else "$@"; fi; }
+refused() {  # refused NAME EXPECTED COMMAND...: COMMAND exits 2 or 1 (timeout's 124 if it hangs), saying EXPECTED
+  local name=$1 expected=$2; shift 2
+  "$@" >"$work/$name.txt" 2>&1; code=$?
+  [ "$code" -eq 1 ] || [ "$code" -eq 2 ] || { cat "$work/$name.txt"; fail "$name: exit $code"; }
+  [ "$(wc -l <"$work/$name.txt")" -eq 1 ] || { cat "$work/$name.txt"; fail "$name: not one line"; }
+  grep -qF "$expected" "$work/$name.txt" || { cat "$work/$name.txt"; fail "$name: no '$expected'"; }
+  echo "ok: $name: $(cat "$work/$name.txt")"
+}
+chmod 755 "$work"
+cp "$long" "$work/secret.case" && chmod 000 "$work/secret.case"
+refused unreadable_case "cannot read case file $work/secret.case: Permission denied" \
+  as_user timeout 5 "$root/scripts/run" "$work/secret.case" --output "$work/unreadable" --no-build
+mkfifo "$work/fifo.case"
+refused fifo_case "case file $work/fifo.case is not a regular file" \
+  timeout 5 "$root/scripts/run" "$work/fifo.case" --output "$work/fifo" --no-build
+mkdir -p "$work/locked" && chmod 755 "$work/locked"
+refused unwritable_output "cannot write in the output folder $work/locked: Permission denied" \
+  as_user timeout 5 "$root/scripts/run" "$long" --output "$work/locked" --no-build
+[ -z "$(ls -A "$work/locked")" ] || fail "the refused run wrote into the output folder"
+
+# 6. A solver killed by SIGKILL (what the kernel's out-of-memory killer sends) is named with the
+#    signal and the likely cause, once, without bash's own "Killed" line; run from a path whose
+#    file name (my_structure) is not the name it joins with (structure_rigid), it is named by
+#    the name it joined with, as failing first only; no temporary file of an XDMF index is left.
+mkdir -p "$work/bin" && ln -s "$build/bin/structure_rigid" "$work/bin/my_structure"
+sed "s|solver: \"structure_rigid\"|solver: \"$work/bin/my_structure\"|" "$long" >"$work/renamed.case"
+out=$work/killed
+"$root/scripts/run" "$work/renamed.case" --output "$out" --no-build >"$out.txt" 2>&1 &
+run=$!
+wait_joined "$out"
+kill -KILL "$(pgrep -f "my_structure --case .* --output $out")"
+ends_within 10 "$run"
+[ "$code" -eq 1 ] || fail "killed structure: exit $code"
+said=$(tail -n +2 "$out.txt")  # after the line that lists what runs
+grep -q "^scripts/run: structure_rigid was killed by SIGKILL (likely the kernel's out-of-memory killer: see 'dmesg | grep -i oom'" <<<"$said" ||
+  { cat "$out.txt"; fail "the SIGKILL is not named"; }
+! grep -q "Killed" <<<"$said" || { cat "$out.txt"; fail "bash's own Killed line is shown"; }
+[ "$(grep -c "structure_rigid" <<<"$said")" -eq 2 ] || { cat "$out.txt"; fail "the structure is not named exactly twice (killed, failed first)"; }
+! grep -q "my_structure" <<<"$said" || { cat "$out.txt"; fail "the structure is named by its file name"; }
+grep -q "FAILED: structure_rigid failed first" <<<"$said" || { cat "$out.txt"; fail "the structure is not blamed"; }
+ls "$out"/*.tmp >/dev/null 2>&1 && fail "temporary files left: $(ls "$out"/*.tmp)"
+no_process_left "$out" "killed structure"
+echo "ok: a SIGKILLed structure named once with its signal and the likely cause"
+
+# 7. A solver that exits 3 with an empty log: said plainly, without a disk hint on a disk with room.
+printf '#!/bin/sh\nexit 3\n' >"$work/bin/exit3" && chmod +x "$work/bin/exit3"
+sed "s|solver: \"hydrostatic_fluid\"|solver: \"$work/bin/exit3\"|" "$long" >"$work/exit3.case"
+"$root/scripts/run" "$work/exit3.case" --output "$work/exit3" --no-build >"$work/exit3.txt" 2>&1
+grep -q "exit3 exited with 3 before joining the coupler: (its log is empty)$" "$work/exit3.txt" ||
+  { cat "$work/exit3.txt"; fail "the empty log is not reported plainly"; }
+echo "ok: an empty log reported without a disk hint"
+echo "PASS: busy folder, stopped structure, stopped coupler, continued coupler, early exit, unusable files, SIGKILL, empty log"
 rm -rf "$work"
