@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 
 #include "common/error.hpp"
@@ -72,6 +73,18 @@ void CheckpointWriter::put(const std::string& name, std::span<const double> valu
   checksum_ += dataset_hash(name, values);
 }
 
+void CheckpointWriter::stamp(const std::string& key, const std::string& text) {
+  const hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, std::max<std::size_t>(text.size(), 1));
+  const hid_t space = H5Screate(H5S_SCALAR);
+  const hid_t attr = H5Acreate2(file_, key.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT);
+  const bool ok = attr >= 0 && H5Awrite(attr, type, text.c_str()) >= 0;
+  if (attr >= 0) H5Aclose(attr);
+  H5Sclose(space);
+  H5Tclose(type);
+  check(ok);
+}
+
 void CheckpointWriter::commit() {
   const hid_t space = H5Screate(H5S_SCALAR);
   const hid_t attr =
@@ -116,6 +129,21 @@ void CheckpointReader::verify_checksum() const {
 
 CheckpointReader::~CheckpointReader() {
   if (file_ >= 0) H5Fclose(file_);
+}
+
+std::string CheckpointReader::stamp(const std::string& key) const {
+  if (H5Aexists(file_, key.c_str()) <= 0) return {};
+  const hid_t attr = H5Aopen(file_, key.c_str(), H5P_DEFAULT);
+  const hid_t type = attr >= 0 ? H5Aget_type(attr) : H5I_INVALID_HID;
+  std::string text;
+  if (type >= 0 && H5Tget_class(type) == H5T_STRING) {
+    text.resize(H5Tget_size(type));
+    if (H5Aread(attr, type, text.data()) < 0) text.clear();
+    text.resize(std::strlen(text.c_str()));
+  }
+  if (type >= 0) H5Tclose(type);
+  if (attr >= 0) H5Aclose(attr);
+  return text;
 }
 
 void CheckpointReader::refuse(const std::string& name, const std::string& why) const {

@@ -21,6 +21,8 @@ class CheckpointWriter {
   CheckpointWriter& operator=(const CheckpointWriter&) = delete;
   void put(const std::string& name, std::span<const double> values);
   void put(const std::string& name, double value) { put(name, std::span<const double>(&value, 1)); }
+  // A text attribute of the file (not a dataset, not in the checksum): who wrote it.
+  void stamp(const std::string& key, const std::string& text);
   // Closes the file and gives it its final name.
   void commit();
 
@@ -61,6 +63,8 @@ class CheckpointReader {
   unsigned long count(const std::string& name) const;
   // UserError naming the file and the dataset.
   [[noreturn]] void refuse(const std::string& name, const std::string& why) const;
+  // The text the writer stamped under `key`; empty when there is none.
+  std::string stamp(const std::string& key) const;
 
  private:
   void verify_checksum() const;

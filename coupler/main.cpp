@@ -54,9 +54,19 @@ class Verdict {
   int fd_;
 };
 
+// Restart files of another case cannot continue this one: said with the case that wrote them.
+void require_same_case(const mpsfem::CheckpointReader& r, const std::string& dir,
+                       const std::string& name) {
+  const std::string writer = r.stamp("case");
+  if (!writer.empty() && writer != name)
+    throw mpsfem::UserError(mpsfem::shortened(dir) + ": its restart files were written by case '" +
+                            writer + "', not by this case '" + name + "'");
+}
+
 // The newest step of DIR with a complete and valid set of restart files (the three processes'),
-// saying on stderr why each newer one is passed over; UserError when there is none.
-unsigned long newest_restart(const std::string& dir) {
+// saying on stderr why each newer one is passed over; UserError when there is none, or when
+// they are another case's.
+unsigned long newest_restart(const std::string& dir, const std::string& name) {
   using namespace mpsfem;
   std::vector<unsigned long> steps;
   std::error_code ec;
@@ -69,12 +79,17 @@ unsigned long newest_restart(const std::string& dir) {
   if (ec) throw UserError(dir + ": " + ec.message());
   std::sort(steps.rbegin(), steps.rend());
   for (const unsigned long step : steps) {
+    bool whole = false;
     try {
       for (const char* who : {"coupler", "fluid", "structure"})
         const CheckpointReader verified(checkpoint_path(dir, who, step));
-      return step;
+      whole = true;
     } catch (const UserError& e) {
       std::fprintf(stderr, "coupler: passing over step %lu: %s\n", step, e.what());
+    }
+    if (whole) {
+      require_same_case(CheckpointReader(checkpoint_path(dir, "coupler", step)), dir, name);
+      return step;
     }
   }
   throw UserError(dir + ": no complete and valid set of restart files (coupler, fluid, structure)");
@@ -112,7 +127,7 @@ int coupler_main(int argc, char** argv) {
          "print the newest step of DIR whose restart files are complete and valid, then exit"}}});
   const config::Case cfg = load_case(cl.case_file);
   if (cl.extra.contains("--newest-restart")) {
-    std::printf("%lu\n", newest_restart(cl.extra.at("--newest-restart")));
+    std::printf("%lu\n", newest_restart(cl.extra.at("--newest-restart"), cfg.name()));
     return 0;
   }
   if (cl.extra.contains("--print")) {
@@ -153,6 +168,7 @@ int coupler_main(int argc, char** argv) {
       scheme->run();
     } else {
       const CheckpointReader r(checkpoint_path(cl.restart_dir, "coupler", cl.restart_step));
+      require_same_case(r, cl.restart_dir, cfg.name());
       scheme->restore(r);
       scheme->run(r.count("step"), r.scalar("time"));
     }

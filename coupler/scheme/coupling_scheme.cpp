@@ -153,6 +153,7 @@ CouplingScheme::Forces CouplingScheme::pass_load(unsigned long step, double time
 
 void CouplingScheme::write_checkpoint() const {
   CheckpointWriter w(checkpoint_path(output_dir_, "coupler", completed_));
+  w.stamp("case", cfg_.name());  // a restart names the case a set of files belongs to
   w.put("step", static_cast<double>(completed_));
   w.put("time", time_);
   save_state(w);

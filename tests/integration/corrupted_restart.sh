@@ -3,6 +3,7 @@
 # structure left as it was) and the step-30 coupler file cut to half. Loaded directly, the fluid
 # refuses the damaged file with one line naming it; resumed with --restart, the run passes over
 # steps 30 and 20, saying why, and resumes from step 10 to the uninterrupted run's end, bit for bit.
+# Another case resumed from these files is refused, naming the case that wrote them.
 set -u
 build=$1
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -36,5 +37,14 @@ grep -q "resuming from step 10" "$work/resumed.txt" || fail "not resumed from st
 for series in fluid_series.csv structure_series.csv; do
   [ "$(tail -n 1 "$work/full/$series")" = "$(tail -n 1 "$work/resumed/$series")" ] || fail "$series: final rows differ"
 done
-echo "PASS: damaged restart files refused naming them; resumed from the newest valid set, same end"
+# Another case's restart files (here the same case renamed): refused in one line naming the
+# case that wrote them, before any process starts.
+sed 's/^name: "[^"]*"/name: "another_case"/' "$case_file" >"$work/another.case"
+grep -q '^name: "another_case"' "$work/another.case" || fail "the other case was not made"
+"$root/scripts/run" "$work/another.case" --output "$work/another" --restart "$work/full" --no-build >"$work/another.txt" 2>&1 &&
+  fail "another case resumed from this one's restart files"
+grep -q "its restart files were written by case 'water_entry_rigid_half_buoyant_coarse', not by this case 'another_case'" "$work/another.txt" ||
+  { cat "$work/another.txt"; fail "the other case's restart files are not refused naming the case"; }
+[ ! -e "$work/another/fluid_mps.log" ] || fail "a solver started on another case's restart files"
+echo "PASS: damaged restart files refused naming them; resumed from the newest valid set, same end; another case's refused naming its case"
 rm -rf "$work"
