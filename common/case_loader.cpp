@@ -662,8 +662,8 @@ config::Case load_case(const std::string& path) {
     throw UserError(shortened(path) + ": cannot open case file: " + std::strerror(errno));
   if (!S_ISREG(st.st_mode))
     throw UserError(shortened(path) + ": not a regular file (" +
-                    (S_ISDIR(st.st_mode)    ? "a folder"
-                     : S_ISFIFO(st.st_mode) ? "a FIFO"
+                    (S_ISDIR(st.st_mode)                          ? "a folder"
+                     : S_ISFIFO(st.st_mode)                       ? "a FIFO"
                      : S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode) ? "a device"
                                                                   : "a socket") +
                     "); a case is a text file");

@@ -9,6 +9,7 @@
 #include <cstring>
 
 #include "common/error.hpp"
+#include "common/interrupt.hpp"
 #include "coupler/transport/gatekeeper.hpp"
 #include "coupler/transport/keys.hpp"
 
@@ -94,6 +95,7 @@ bool readable(zmq::socket_t& socket, std::chrono::milliseconds timeout) {
 // Last messages (a stop, a goodbye) get this long to leave when a socket closes; a dead peer
 // cannot hold an exit up for longer.
 constexpr int kLingerMs = 1000;
+constexpr int kLingerAfterSignalMs = 100;
 
 // No limit on the messages queued for a peer (ZeroMQ's default is 1,000 a pipe, beyond which a
 // send without waiting fails). The protocol is lockstep, so what queues up is heartbeats, sent
@@ -210,6 +212,10 @@ Link::Link(zmq::context_t& context, const Address& address, const std::string& h
   } catch (const zmq::error_t& e) {
     throw UserError("cannot connect to " + endpoint + ": " + e.what());
   }
+}
+
+Link::~Link() {
+  if (interrupted()) socket_.set(zmq::sockopt::linger, kLingerAfterSignalMs);
 }
 
 void Link::send(const wire::Envelope& env) {

@@ -65,6 +65,11 @@ class Link {
  public:
   // `holder` names the key pair this side presents ("fluid", "structure").
   Link(zmq::context_t& context, const Address& address, const std::string& holder);
+  // After a signal, what is still queued gets a short linger only: a participant told to stop
+  // while no coupler listens ends within a second of the signal, not after a full linger.
+  ~Link();
+  Link(const Link&) = delete;
+  Link& operator=(const Link&) = delete;
   void send(const wire::Envelope& env);
   // Waits up to timeout; false on timeout; throws UserError on a malformed frame.
   bool receive(wire::Envelope& env, std::chrono::milliseconds timeout);

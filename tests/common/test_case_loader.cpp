@@ -213,7 +213,8 @@ TEST(CaseLoader, MissingFileIsAClearError) {
     mpsfem::load_case("/nonexistent/x.case");
     FAIL();
   } catch (const mpsfem::UserError& e) {
-    EXPECT_EQ(std::string(e.what()), "/nonexistent/x.case: cannot open case file");
+    EXPECT_EQ(std::string(e.what()),
+              "/nonexistent/x.case: cannot open case file: No such file or directory");
   }
 }
 

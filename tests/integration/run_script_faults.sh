@@ -74,6 +74,8 @@ out=$work/continued
 "$root/scripts/run" "$long" --output "$out" --no-build >"$out.txt" 2>&1 &
 run=$!
 wait_joined "$out"
+# Stepping, past the welcomes (for which a participant waits the connect timeout, 30 s).
+for _ in $(seq 300); do [ "$(wc -l <"$out/coupler_series.csv" 2>/dev/null || echo 0)" -gt 10 ] && break; sleep 0.02; done
 coupler=$(pgrep -f "coupler --case .* --output $out")
 kill -STOP "$coupler"
 for _ in $(seq 100); do pgrep -f "(hydrostatic_fluid|structure_rigid) --case .* --output $out" >/dev/null || break; sleep 0.1; done

@@ -2,6 +2,7 @@
 // coupled run over tcp, the connect timeout, a solver failure relayed to the other solver, and
 // the coupler's alternative step rule and force transfer on the exact hydrostatic stand-in.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -255,13 +256,48 @@ TEST_F(Executables, OversizedHelloIsCutOffAndTheRunGoesOn) {
   EXPECT_EQ(r.coupler->log().find("refused"), std::string::npos) << r.coupler->log();
 }
 
+// Every executable, waiting for a coupler that is not there (or, the coupler, for participants
+// that do not come), ends within a second of SIGTERM, saying so; and none of them opens a case
+// that is a FIFO (where open() would block for ever, deaf to SIGTERM): refused at once.
+TEST_F(Executables, EveryExecutableEndsWithinASecondOfSigterm) {
+  const std::string fifo = dir_ + "/fifo.case";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+  const std::string coarse = std::string(MPSFEM_SOURCE_DIR) + "/cases/";
+  const std::vector<std::pair<std::string, std::string>> runs = {
+      {"coupler", kCases + "standin_long.case"},
+      {"fluid_mps", coarse + "water_entry_rigid_half_buoyant_coarse.case"},
+      {"structure_fem", coarse + "water_entry_elastic_e1_frame_coarse.case"},
+      {"structure_rigid", coarse + "water_entry_rigid_half_buoyant_coarse.case"}};
+  for (const auto& [exe, file] : runs) {
+    auto p = start(exe,
+                   {"--case", file, "--output", dir_ + "/" + exe, "--endpoint",
+                    "ipc://" + dir_ + "/nobody.sock"},
+                   exe + ".log");
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    ASSERT_EQ(p->wait(0.0), -1) << exe << " ended before the signal: " << p->log();
+    p->kill(SIGTERM);
+    EXPECT_EQ(p->wait(1.0), 1) << exe << " still running 1 s after SIGTERM";
+    EXPECT_NE(p->log().find(exe + ": error: interrupted by signal 15"), std::string::npos)
+        << p->log();
+    auto f = start(exe, {"--case", fifo, "--output", dir_ + "/" + exe}, exe + "_fifo.log");
+    EXPECT_EQ(f->wait(1.0), 1) << exe << " blocked on a FIFO case";
+    EXPECT_EQ(f->log(), exe + ": error: " + fifo +
+                            ": not a regular file (a FIFO); a case is a "
+                            "text file\n");
+  }
+}
+
 // A coupler stopped (SIGSTOP) past the participants' patience: they leave, blaming its silence;
 // continued, it finds its own wait took far longer than it asked for and names itself, not the
 // participant it then finds gone.
 TEST_F(Executables, StoppedAndContinuedCouplerBlamesItself) {
   auto r = mpsfem::testing::launch(kCases + "standin_long.case", "hydrostatic_fluid",
                                    "structure_rigid", "stopped_" + std::to_string(::getpid()));
-  ASSERT_TRUE(mpsfem::testing::joined(r)) << r.coupler->log();
+  // Stepping, past the welcomes (a participant waits for its welcome the connect timeout).
+  ASSERT_TRUE(mpsfem::testing::within(10.0, [&] {
+    const auto c = read_csv(r.out + "/coupler_series.csv");
+    return c.contains("t") && c.at("t").size() > 10;
+  })) << r.coupler->log();
   r.coupler->kill(SIGSTOP);
   // Both leave 3 s (coupling.participant_timeout) after the coupler's last word.
   EXPECT_EQ(r.fluid->wait(10), 1) << r.fluid->log();
@@ -270,14 +306,12 @@ TEST_F(Executables, StoppedAndContinuedCouplerBlamesItself) {
       << r.fluid->log();
   r.coupler->kill(SIGCONT);
   EXPECT_EQ(r.coupler->wait(3), 1) << r.coupler->log();
-  EXPECT_NE(r.coupler->log().find("coupler: error: the coupler did not run for"),
-            std::string::npos)
+  EXPECT_NE(r.coupler->log().find("coupler: error: the coupler did not run for"), std::string::npos)
       << r.coupler->log();
   std::ifstream verdict(r.out + "/coupler_verdict.txt");
   std::stringstream text;
   text << verdict.rdbuf();
-  EXPECT_NE(text.str().find("status: failed\nfailed: coupler\nrole: coupler\n"),
-            std::string::npos)
+  EXPECT_NE(text.str().find("status: failed\nfailed: coupler\nrole: coupler\n"), std::string::npos)
       << text.str();
 }
 
