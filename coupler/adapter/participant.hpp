@@ -71,8 +71,7 @@ class Participant {
  public:
   // With a key folder the link is CURVE-authenticated: this role's pair and the coupler's
   // public key are read from it (docs/protocol.md, "Security").
-  Participant(Role role, std::string solver_name, const Address& address,
-              transport::Timing timing);
+  Participant(Role role, std::string solver_name, const Address& address, transport::Timing timing);
   ~Participant();
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;

@@ -65,8 +65,7 @@ int run_standin(const CommandLine& cl, const config::Case& cfg, const char* name
     areas.push_back(2.0 * std::numbers::pi * c.radius() / n);
   }
   const config::Coupling& k = cfg.coupling();
-  adapter::Participant p(adapter::Role::Fluid, name,
-                         coupling_address(cl, k),
+  adapter::Participant p(adapter::Role::Fluid, name, coupling_address(cl, k),
                          {k.heartbeat_interval(), k.participant_timeout(), k.connect_timeout()});
   StandinFluid<Law> fluid(cfg, p, law, x0, normals);
   try {
