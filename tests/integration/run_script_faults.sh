@@ -150,5 +150,13 @@ sed "s|solver: \"hydrostatic_fluid\"|solver: \"$work/bin/exit3\"|" "$long" >"$wo
 grep -q "exit3 exited with 3 before joining the coupler: (its log is empty)$" "$work/exit3.txt" ||
   { cat "$work/exit3.txt"; fail "the empty log is not reported plainly"; }
 echo "ok: an empty log reported without a disk hint"
-echo "PASS: busy folder, stopped structure, stopped coupler, continued coupler, early exit, unusable files, SIGKILL, empty log"
+# 8. An output folder 300 characters deep runs (the ipc socket lives in a private runtime
+#    folder, not in the output).
+deep=$work/$(printf 'd%.0s' $(seq 60))/$(printf 'e%.0s' $(seq 60))/$(printf 'f%.0s' $(seq 60))/$(printf 'g%.0s' $(seq 60))/$(printf 'h%.0s' $(seq 40))
+[ ${#deep} -ge 300 ] || fail "the deep path is ${#deep} characters"
+"$root/scripts/run" "$root/tests/cases/standin_held.case" --output "$deep" --no-build >"$work/deep.txt" 2>&1 ||
+  { cat "$work/deep.txt"; fail "a run into a ${#deep}-character output path failed"; }
+[ -s "$deep/structure_series.csv" ] || fail "the deep run wrote no series"
+echo "ok: a run into a ${#deep}-character output path"
+echo "PASS: busy folder, stopped structure, stopped coupler, continued coupler, early exit, unusable files, SIGKILL, empty log, a 300-character output path"
 rm -rf "$work"
