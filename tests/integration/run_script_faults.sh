@@ -107,17 +107,24 @@ refused() {  # refused NAME EXPECTED COMMAND...: COMMAND exits 2 or 1 (timeout's
   grep -qF "$expected" "$work/$name.txt" || { cat "$work/$name.txt"; fail "$name: no '$expected'"; }
   echo "ok: $name: $(cat "$work/$name.txt")"
 }
-chmod 755 "$work"
-cp "$long" "$work/secret.case" && chmod 000 "$work/secret.case"
-refused unreadable_case "cannot read case file $work/secret.case: Permission denied" \
-  as_user timeout 5 "$root/scripts/run" "$work/secret.case" --output "$work/unreadable" --no-build
 mkfifo "$work/fifo.case"
 refused fifo_case "case file $work/fifo.case is not a regular file" \
   timeout 5 "$root/scripts/run" "$work/fifo.case" --output "$work/fifo" --no-build
-mkdir -p "$work/locked" && chmod 755 "$work/locked"
-refused unwritable_output "cannot write in the output folder $work/locked: Permission denied" \
-  as_user timeout 5 "$root/scripts/run" "$long" --output "$work/locked" --no-build
-[ -z "$(ls -A "$work/locked")" ] || fail "the refused run wrote into the output folder"
+# Permissions bind only a user who is not root: root runs these as nobody, where it can.
+if [ "$(id -u)" -eq 0 ] && ! setpriv --reuid=65534 --regid=65534 --clear-groups true 2>/dev/null; then
+  echo "SKIP unreadable case, unwritable output: root here cannot run as another user (setpriv refused)"
+else
+  chmod 755 "$work"
+  cp "$long" "$work/secret.case" && chmod 000 "$work/secret.case"
+  refused unreadable_case "cannot read case file $work/secret.case: Permission denied" \
+    as_user timeout 5 "$root/scripts/run" "$work/secret.case" --output "$work/unreadable" --no-build
+  mkdir -p "$work/locked"
+  if [ "$(id -u)" -eq 0 ]; then chmod 755 "$work/locked"; else chmod 555 "$work/locked"; fi
+  refused unwritable_output "cannot write in the output folder $work/locked: Permission denied" \
+    as_user timeout 5 "$root/scripts/run" "$long" --output "$work/locked" --no-build
+  [ -z "$(ls -A "$work/locked")" ] || fail "the refused run wrote into the output folder"
+  chmod 755 "$work/locked"
+fi
 
 # 6. A solver killed by SIGKILL (what the kernel's out-of-memory killer sends) is named with the
 #    signal and the likely cause, once, without bash's own "Killed" line; run from a path whose
