@@ -1,5 +1,8 @@
 #include "coupler/transport/gatekeeper.hpp"
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
 #include <zmq.h>
 
 #include <cstdio>
@@ -28,9 +31,10 @@ Gatekeeper::Gatekeeper(zmq::context_t& context, zmq::socket_t& guarded,
       monitor_(context, zmq::socket_type::pair) {
   zap_.set(zmq::sockopt::linger, 0);
   zap_.bind(kZapEndpoint);
-  if (zmq_socket_monitor(
-          guarded.handle(), kMonitorEndpoint,
-          ZMQ_EVENT_HANDSHAKE_FAILED_NO_DETAIL | ZMQ_EVENT_HANDSHAKE_FAILED_PROTOCOL) != 0)
+  if (zmq_socket_monitor(guarded.handle(), kMonitorEndpoint,
+                         ZMQ_EVENT_ACCEPTED | ZMQ_EVENT_DISCONNECTED |
+                             ZMQ_EVENT_HANDSHAKE_FAILED_NO_DETAIL |
+                             ZMQ_EVENT_HANDSHAKE_FAILED_PROTOCOL) != 0)
     throw zmq::error_t();
   monitor_.set(zmq::sockopt::linger, 0);
   monitor_.connect(kMonitorEndpoint);
@@ -51,7 +55,7 @@ void Gatekeeper::serve() {
     try {
       if (zmq::poll(items, 2, std::chrono::milliseconds(100)) <= 0) continue;
       if (items[0].revents & ZMQ_POLLIN) answer_zap();
-      if (items[1].revents & ZMQ_POLLIN) report_handshake_failure();
+      if (items[1].revents & ZMQ_POLLIN) watch();
     } catch (const zmq::error_t& e) {
       if (e.num() == ETERM) return;  // the context is closing
       if (e.num() != EINTR) std::fprintf(stderr, "coupler: gatekeeper: %s\n", e.what());
@@ -95,27 +99,57 @@ void Gatekeeper::answer_zap() {
               i + 1 < std::size(reply) ? zmq::send_flags::sndmore : zmq::send_flags::none);
 }
 
-// An event is two frames: 2 bytes of event and 4 of value (here the protocol error), then the
-// endpoint.
-void Gatekeeper::report_handshake_failure() {
+// The peer's address of a connected socket, "10.0.0.7:51234"; empty when it is gone.
+std::string peer_address(int fd) {
+  sockaddr_storage a{};
+  socklen_t n = sizeof(a);
+  if (::getpeername(fd, reinterpret_cast<sockaddr*>(&a), &n) != 0) return {};
+  char host[INET6_ADDRSTRLEN] = "";
+  const void* ip = a.ss_family == AF_INET6
+                       ? static_cast<const void*>(&reinterpret_cast<sockaddr_in6*>(&a)->sin6_addr)
+                       : static_cast<const void*>(&reinterpret_cast<sockaddr_in*>(&a)->sin_addr);
+  if (a.ss_family != AF_INET && a.ss_family != AF_INET6) return "a local socket";
+  ::inet_ntop(a.ss_family, ip, host, sizeof host);
+  const auto port = ntohs(a.ss_family == AF_INET6 ? reinterpret_cast<sockaddr_in6*>(&a)->sin6_port
+                                                  : reinterpret_cast<sockaddr_in*>(&a)->sin_port);
+  return std::string(host) + ":" + std::to_string(port);
+}
+
+// An event is two frames: 2 bytes of event and 4 of value, then the endpoint. A connection
+// that fails its handshake is accepted (value: its socket), fails (value: the protocol error)
+// and is disconnected (value: its socket again): its address is taken while it is accepted and
+// the refusal logged when it is disconnected.
+void Gatekeeper::watch() {
   zmq::message_t event, endpoint;
   (void)monitor_.recv(event);
   if (event.more()) (void)monitor_.recv(endpoint);
   std::uint16_t id = 0;
-  std::uint32_t error = 0;
+  std::uint32_t value = 0;
   if (event.size() >= 6) {
     std::memcpy(&id, event.data(), 2);
-    std::memcpy(&error, static_cast<const char*>(event.data()) + 2, 4);
+    std::memcpy(&value, static_cast<const char*>(event.data()) + 2, 4);
   }
-  // Without detail the peer hung up first: one that found the coupler speaks CURVE and it does
-  // not, or no ZeroMQ peer at all (a port scan).
-  const char* why =
-      id == ZMQ_EVENT_HANDSHAKE_FAILED_NO_DETAIL
-          ? "it closed before the CURVE handshake ended (no key, or no ZeroMQ peer)"
-      : error == ZMQ_PROTOCOL_ERROR_ZMTP_MECHANISM_MISMATCH
-          ? "it does not speak CURVE"
-          : "its CURVE handshake does not hold (a wrong secret key, or replayed bytes)";
-  refused("a connection on " + text(endpoint) + ": " + why);
+  const int fd = static_cast<int>(value);
+  if (id == ZMQ_EVENT_ACCEPTED) {
+    addresses_[fd] = peer_address(fd);
+  } else if (id == ZMQ_EVENT_DISCONNECTED) {
+    const auto it = addresses_.find(fd);
+    const std::string address =
+        it == addresses_.end() || it->second.empty() ? "an address no longer known" : it->second;
+    if (it != addresses_.end()) addresses_.erase(it);
+    if (failures_.empty()) return;  // a participant that leaves
+    refused("a connection from " + address + " on " + text(endpoint) + ": " + failures_.front());
+    failures_.pop_front();
+  } else {
+    // Without detail the peer hung up first: one that found the coupler speaks CURVE and it
+    // does not, or no ZeroMQ peer at all (a port scan).
+    failures_.push_back(
+        id == ZMQ_EVENT_HANDSHAKE_FAILED_NO_DETAIL
+            ? "it closed before the CURVE handshake ended (no key, or no ZeroMQ peer)"
+        : value == ZMQ_PROTOCOL_ERROR_ZMTP_MECHANISM_MISMATCH
+            ? "it does not speak CURVE"
+            : "its CURVE handshake does not hold (a wrong secret key, or replayed bytes)");
+  }
 }
 
 }  // namespace mpsfem::transport

@@ -3,8 +3,10 @@
 // one of the run's, and names the holder (fluid, structure) as the connection's User-Id. A
 // refused peer is logged with its address; the run is not disturbed, since ZeroMQ drops the
 // connection at the handshake, before any message reaches the coupler. Connections that do not
-// speak CURVE at all fail before ZAP is asked; a monitor on the guarded socket logs them.
+// speak CURVE at all fail before ZAP is asked; a monitor on the guarded socket logs them with
+// the address it read when it accepted them.
 #include <atomic>
+#include <deque>
 #include <map>
 #include <string>
 #include <thread>
@@ -24,7 +26,7 @@ class Gatekeeper {
  private:
   void serve();
   void answer_zap();
-  void report_handshake_failure();
+  void watch();  // the guarded socket's monitor: handshakes that fail before ZAP is asked
   void refused(const std::string& what);
 
   std::map<std::string, std::string> admitted_;
@@ -33,6 +35,8 @@ class Gatekeeper {
   std::thread thread_;
   std::atomic<bool> stop_{false};
   long refusals_ = 0;
+  std::map<int, std::string> addresses_;  // peer address of each connection accepted, by socket
+  std::deque<std::string> failures_;      // handshakes failed, to be logged at their disconnection
 };
 
 }  // namespace mpsfem::transport

@@ -260,6 +260,10 @@ TEST_F(Security, StrangersCannotJoinInjectOrStopARunOverTcp) {
             2u)
       << log;
   EXPECT_EQ(count(log, "its CURVE handshake does not hold"), 2u) << log;  // stolen, replayed
+  // ZAP's refusal carries the peer's address always; the monitor reads the others' addresses
+  // when it is told of their connection, and one that hangs up at once (the probe, the keyless
+  // client, the replay) may be gone by then: logged as "an address no longer known".
+  EXPECT_EQ(count(log, "refused a connection from "), 5u) << log;
   EXPECT_EQ(count(log, "the structure key cannot join as the fluid"), 1u) << log;
   const std::string alone = slurp(quiet + "/structure_series.csv");
   EXPECT_GT(count(alone, "\n"), 100u);
