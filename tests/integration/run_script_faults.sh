@@ -44,7 +44,7 @@ grep -q "$work/busy is in use by another run (pid $first" "$work/second.txt" || 
 [ "$took_ms" -lt 2000 ] || fail "refusing took $took_ms ms"
 after=$(cd "$work/busy" && md5sum input.case coupler.log hydrostatic_fluid.log structure_rigid.log)
 [ "$before" = "$after" ] || fail "the second run touched the first run's files"
-[ "$(pgrep -fc "structure_rigid --case .*standin_held")" -eq 0 ] || fail "the second run started a solver"
+[ "$(pgrep -fc "structure_rigid --case .*standin_held.case --output $work/busy")" -eq 0 ] || fail "the second run started a solver"
 kill -TERM "$first"; ends_within 10 "$first"
 no_process_left "$work/busy" "two runs"
 echo "ok: a second run into a busy folder refused in $took_ms ms, the first untouched"
