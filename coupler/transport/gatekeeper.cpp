@@ -22,6 +22,22 @@ std::string text(const zmq::message_t& m) {
   return {static_cast<const char*>(m.data()), m.size()};
 }
 
+// The peer's address of a connected socket, "10.0.0.7:51234"; empty when it is gone.
+std::string peer_address(int fd) {
+  sockaddr_storage a{};
+  socklen_t n = sizeof(a);
+  if (::getpeername(fd, reinterpret_cast<sockaddr*>(&a), &n) != 0) return {};
+  if (a.ss_family != AF_INET && a.ss_family != AF_INET6) return "a local socket";
+  char host[INET6_ADDRSTRLEN] = "";
+  const void* ip = a.ss_family == AF_INET6
+                       ? static_cast<const void*>(&reinterpret_cast<sockaddr_in6*>(&a)->sin6_addr)
+                       : static_cast<const void*>(&reinterpret_cast<sockaddr_in*>(&a)->sin_addr);
+  ::inet_ntop(a.ss_family, ip, host, sizeof host);
+  const auto port = ntohs(a.ss_family == AF_INET6 ? reinterpret_cast<sockaddr_in6*>(&a)->sin6_port
+                                                  : reinterpret_cast<sockaddr_in*>(&a)->sin_port);
+  return std::string(host) + ":" + std::to_string(port);
+}
+
 }  // namespace
 
 Gatekeeper::Gatekeeper(zmq::context_t& context, zmq::socket_t& guarded,
@@ -97,22 +113,6 @@ void Gatekeeper::answer_zap() {
   for (std::size_t i = 0; i < std::size(reply); ++i)
     zap_.send(zmq::buffer(reply[i]),
               i + 1 < std::size(reply) ? zmq::send_flags::sndmore : zmq::send_flags::none);
-}
-
-// The peer's address of a connected socket, "10.0.0.7:51234"; empty when it is gone.
-std::string peer_address(int fd) {
-  sockaddr_storage a{};
-  socklen_t n = sizeof(a);
-  if (::getpeername(fd, reinterpret_cast<sockaddr*>(&a), &n) != 0) return {};
-  char host[INET6_ADDRSTRLEN] = "";
-  const void* ip = a.ss_family == AF_INET6
-                       ? static_cast<const void*>(&reinterpret_cast<sockaddr_in6*>(&a)->sin6_addr)
-                       : static_cast<const void*>(&reinterpret_cast<sockaddr_in*>(&a)->sin_addr);
-  if (a.ss_family != AF_INET && a.ss_family != AF_INET6) return "a local socket";
-  ::inet_ntop(a.ss_family, ip, host, sizeof host);
-  const auto port = ntohs(a.ss_family == AF_INET6 ? reinterpret_cast<sockaddr_in6*>(&a)->sin6_port
-                                                  : reinterpret_cast<sockaddr_in*>(&a)->sin_port);
-  return std::string(host) + ":" + std::to_string(port);
 }
 
 // An event is two frames: 2 bytes of event and 4 of value, then the endpoint. A connection
