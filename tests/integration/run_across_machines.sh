@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # A run across two machines as scripts/run makes it: the coupler on one (`--only coupler`), the
 # two solvers on the other (`--only fluid`, `--only structure`), over tcp with one key folder
-# (made by the first that needs it). The machines are two network namespaces joined by a veth
+# (made first, as a user copies it to each machine; a participant without it stops). The machines are two network namespaces joined by a veth
 # pair, made here; where namespaces cannot be made (no root, no ip), the same over tcp on
 # 127.0.0.1, saying so. The structure's series is bit for bit that of the run on one machine
 # over its private ipc socket, and the keys' folder and the secrets are private.
@@ -32,6 +32,12 @@ else
 fi
 endpoint=tcp://$host:$((20000 + $$ % 20000))
 keys=$work/keys
+# A participant alone makes no keys of its own: without the folder it stops, naming the file.
+"$root/scripts/run" "$case_file" --no-build --output "$work/keyless" --only fluid \
+  --endpoint "$endpoint" --keys "$keys" >"$work/keyless.txt" 2>&1 && fail "a participant ran without the run's keys"
+grep -q "$keys/fluid.secret: cannot read the key" "$work/keyless/hydrostatic_fluid.log" ||
+  { cat "$work/keyless.txt" "$work/keyless/hydrostatic_fluid.log"; fail "the missing key is not named"; }
+"$build/bin/coupler" --make-keys "$keys" || fail "coupler --make-keys failed"
 "${in_a[@]}" "$root/scripts/run" "$case_file" --no-build --output "$work/coupler" --only coupler \
   --endpoint "$endpoint" --keys "$keys" >"$work/coupler.txt" 2>&1 &
 coupler=$!
