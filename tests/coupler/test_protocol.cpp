@@ -179,6 +179,15 @@ class CouplerUnderTest : public ::testing::Test {
     ASSERT_TRUE(next(fluid).has_welcome());
     ASSERT_TRUE(next(structure).has_welcome());
   }
+  // Both join, propose a step and are told the coupler's decision: the first step is under way.
+  void join_and_decide(transport::Link& fluid, transport::Link& structure) {
+    ASSERT_NO_FATAL_FAILURE(join(fluid, structure));
+    const wire::Envelope p = proposal(1e-4);
+    fluid.send(p);
+    structure.send(p);
+    ASSERT_TRUE(next(fluid).has_dt_decision());
+    ASSERT_TRUE(next(structure).has_dt_decision());
+  }
   static wire::Envelope proposal(double dt_max) {
     wire::Envelope e;
     e.set_protocol_version(transport::kProtocolVersion);
@@ -273,12 +282,7 @@ TEST_F(CouplerUnderTest, MessageOfTheWrongTypeStopsTheRunNamingTheSender) {
 
 TEST_F(CouplerUnderTest, ArrayOfTheWrongLengthStopsTheRun) {
   transport::Link fluid(ctx_, {endpoint_}, "fluid"), structure(ctx_, {endpoint_}, "structure");
-  ASSERT_NO_FATAL_FAILURE(join(fluid, structure));
-  const wire::Envelope p = proposal(1e-4);
-  fluid.send(p);
-  structure.send(p);
-  ASSERT_TRUE(next(fluid).has_dt_decision());
-  ASSERT_TRUE(next(structure).has_dt_decision());
+  ASSERT_NO_FATAL_FAILURE(join_and_decide(fluid, structure));
   wire::Envelope s;
   s.set_protocol_version(transport::kProtocolVersion);
   s.mutable_state()->add_displacement(0.0);  // 1 value for 2 nodes in 2D
@@ -297,12 +301,7 @@ TEST_F(CouplerUnderTest, ArrayOfTheWrongLengthStopsTheRun) {
 // told why, and the verdict blames the structure.
 TEST_F(CouplerUnderTest, NonFiniteValueStopsTheRunNamingTheSender) {
   transport::Link fluid(ctx_, {endpoint_}, "fluid"), structure(ctx_, {endpoint_}, "structure");
-  ASSERT_NO_FATAL_FAILURE(join(fluid, structure));
-  const wire::Envelope p = proposal(1e-4);
-  fluid.send(p);
-  structure.send(p);
-  ASSERT_TRUE(next(fluid).has_dt_decision());
-  ASSERT_TRUE(next(structure).has_dt_decision());
+  ASSERT_NO_FATAL_FAILURE(join_and_decide(fluid, structure));
   wire::Envelope s;
   s.set_protocol_version(transport::kProtocolVersion);
   for (double v : {0.0, 0.0, 0.0, std::nan("")}) s.mutable_state()->add_displacement(v);
