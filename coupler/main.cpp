@@ -54,10 +54,9 @@ class Verdict {
   int fd_;
 };
 
-// Restart files of another case cannot continue this one: said with the case that wrote them.
-void require_same_case(const mpsfem::CheckpointReader& r, const std::string& dir,
-                       const std::string& name) {
-  const std::string writer = r.stamp("case");
+// Restart files of another case cannot continue this one: said with the case that wrote them
+// (the coupler's restart file's stamp; files from before the stamp carry none).
+void require_same_case(const std::string& writer, const std::string& dir, const std::string& name) {
   if (!writer.empty() && writer != name)
     throw mpsfem::UserError(mpsfem::shortened(dir) + ": its restart files were written by case '" +
                             writer + "', not by this case '" + name + "'");
@@ -79,18 +78,17 @@ unsigned long newest_restart(const std::string& dir, const std::string& name) {
   if (ec) throw UserError(dir + ": " + ec.message());
   std::sort(steps.rbegin(), steps.rend());
   for (const unsigned long step : steps) {
-    bool whole = false;
+    std::string writer;
     try {
-      for (const char* who : {"coupler", "fluid", "structure"})
+      writer = CheckpointReader(checkpoint_path(dir, "coupler", step)).stamp("case");
+      for (const char* who : {"fluid", "structure"})
         const CheckpointReader verified(checkpoint_path(dir, who, step));
-      whole = true;
     } catch (const UserError& e) {
       std::fprintf(stderr, "coupler: passing over step %lu: %s\n", step, e.what());
+      continue;
     }
-    if (whole) {
-      require_same_case(CheckpointReader(checkpoint_path(dir, "coupler", step)), dir, name);
-      return step;
-    }
+    require_same_case(writer, dir, name);
+    return step;
   }
   throw UserError(dir + ": no complete and valid set of restart files (coupler, fluid, structure)");
 }
@@ -168,7 +166,7 @@ int coupler_main(int argc, char** argv) {
       scheme->run();
     } else {
       const CheckpointReader r(checkpoint_path(cl.restart_dir, "coupler", cl.restart_step));
-      require_same_case(r, cl.restart_dir, cfg.name());
+      require_same_case(r.stamp("case"), cl.restart_dir, cfg.name());
       scheme->restore(r);
       scheme->run(r.count("step"), r.scalar("time"));
     }

@@ -7,6 +7,7 @@
 #include <zmq.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 
@@ -84,10 +85,12 @@ KeyPair read_key_pair(const std::string& dir, const std::string& name) {
   struct stat st {};
   if (::stat(secret.c_str(), &st) != 0)
     throw UserError(secret + ": cannot read the key: " + std::strerror(errno));
-  if ((st.st_mode & 077) != 0)
-    throw UserError(secret + ": other users can read this secret key (mode " +
-                    std::to_string((st.st_mode >> 6) & 7) + std::to_string((st.st_mode >> 3) & 7) +
-                    std::to_string(st.st_mode & 7) + "); chmod 600 it");
+  if ((st.st_mode & 077) != 0) {
+    char mode[8];
+    std::snprintf(mode, sizeof mode, "%03o", static_cast<unsigned>(st.st_mode & 0777));
+    throw UserError(secret + ": other users can read this secret key (mode " + mode +
+                    "); chmod 600 it");
+  }
   return {read_public_key(dir, name), read_key(secret)};
 }
 

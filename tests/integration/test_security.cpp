@@ -47,6 +47,17 @@ std::size_t count(const std::string& text, const std::string& what) {
   return n;
 }
 
+int connect_loopback(int port) {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  a.sin_port = htons(static_cast<std::uint16_t>(port));
+  if (::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof(a)) == 0) return fd;
+  ::close(fd);
+  return -1;
+}
+
 // A byte-for-byte tcp relay on 127.0.0.1 to `port` that records what its one client sends: the
 // wiretap an attacker on the network would have.
 class Wiretap {
@@ -80,12 +91,8 @@ class Wiretap {
     }
     if (stop_) return;
     const int client = ::accept(listener_, nullptr, nullptr);
-    const int server = ::socket(AF_INET, SOCK_STREAM, 0);
-    sockaddr_in a{};
-    a.sin_family = AF_INET;
-    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    a.sin_port = htons(static_cast<std::uint16_t>(port));
-    if (::connect(server, reinterpret_cast<sockaddr*>(&a), sizeof(a)) == 0) {
+    const int server = connect_loopback(port);
+    if (server >= 0) {
       pollfd fds[] = {{client, POLLIN, 0}, {server, POLLIN, 0}};
       char buffer[1 << 16];
       while (!stop_) {
@@ -102,7 +109,7 @@ class Wiretap {
         }
       }
     }
-    ::close(server);
+    if (server >= 0) ::close(server);
     ::close(client);
   }
   int listener_, own_port_ = 0;
@@ -111,17 +118,6 @@ class Wiretap {
   std::mutex mutex_;
   std::string recorded_;
 };
-
-int connect_loopback(int port) {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  a.sin_port = htons(static_cast<std::uint16_t>(port));
-  if (::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof(a)) == 0) return fd;
-  ::close(fd);
-  return -1;
-}
 
 wire::Envelope hello_as_fluid() {
   wire::Envelope env;
